@@ -1,0 +1,268 @@
+"""The flat bench press of the formulation, on the generic collocation problem.
+
+`plan(subject, settings)` is the library's main entry: build the subject's arm, take
+the (cached) NLP of its problem shape, set the numbers, solve, and report a `Plan`.
+"""
+from __future__ import annotations
+
+import functools
+import math
+import time
+from dataclasses import dataclass, asdict, replace
+
+import casadi as ca
+import numpy as np
+
+from . import plan as report
+from .model import ArmModel, dynamics_for
+from .ocp import OptimalControlProblem
+
+# Boundary poses (formulation, "Boundary conditions"). The end yaw is always free;
+# the start yaw is fixed or free depending on the grip setting.
+START_POSE_RAD = {"shoulder_pitch": -math.pi / 8, "elbow": 5 * math.pi / 8, "wrist": 0.0}
+END_POSE_RAD = {"shoulder_pitch": math.pi / 2, "elbow": 0.0, "wrist": 0.0}
+YAW = "shoulder_yaw"
+SMOOTHNESS_WEIGHT = 0.1      # lambda_1
+JOINT_SPEED_WEIGHT = 0.1     # lambda_2
+BAR_TOLERANCE_M = 0.01       # the study's soft hand-on-bar band
+# Weight of a protected joint (the study's values), others get 1.
+PROTECTED_WEIGHT = {"planar": 10.0, "spatial": 5.0}
+PART_JOINTS = {"shoulder": ("shoulder_yaw", "shoulder_pitch"), "elbow": ("elbow",)}
+HAND_ON_BAR = ("soft", "exact")
+
+
+class PlanningError(ValueError):
+    """A request the planner cannot pose (e.g. a grip the arm cannot reach)."""
+
+
+@dataclass(frozen=True)
+class PlanSettings:
+    model: str = "B"
+    grip: object = "free"            # 'free' or a grip width in % of biacromial
+    start_yaw_rad: float | None = None   # fixes the start yaw directly (overrides grip)
+    straight_path: bool = False
+    hand_on_bar: str = "soft"
+    inertia: str = "study"
+    weights: tuple | None = None     # study joint order; None = from joint condition
+    intervals: int = 100
+    duration_s: float = 2.0
+    scheme: str = "hermite-simpson"
+
+    def to_dict(self) -> dict:
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+
+
+def default_weights(subject, arm: ArmModel) -> tuple:
+    """Weights in study order: the study's protection weight on protected joints, else 1."""
+    protect = PROTECTED_WEIGHT["planar" if arm.layout.planar else "spatial"]
+    protected = {j for part in subject.protected_joints() for j in PART_JOINTS[part]}
+    return tuple(protect if joint in protected else 1.0 for joint in arm.joint_names)
+
+
+# --- the NLP of one problem shape, built once ---------------------------------------
+
+class BenchProblem:
+    """Flat-bench terms on a collocation problem; numbers come in at solve time."""
+
+    def __init__(self, dynamics, planar: bool, intervals: int, scheme: str):
+        self.planar = planar
+        ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme)
+        n, N = ocp.nq, ocp.N
+        weights = ocp.parameter("torque_weights", n)
+        smooth = ocp.parameter("smoothness_weight", 1)
+        speed = ocp.parameter("joint_speed_weight", 1)
+        straight = ocp.parameter("straight_path_weight", 1)
+        # Straight-path reference end pose: joints flagged in `ref_from_start` take the
+        # start knot's value (the formulation computes the end hand with the start yaw).
+        q_end_ref = ocp.parameter("reference_end_q", n)
+        from_start = ocp.parameter("reference_from_start", n)
+
+        ocp.add_cost("torque", ocp.integrate_control_cost(
+            lambda u: ca.sum1(weights * u ** 2)))
+        ocp.add_cost("smoothness", smooth * sum(ca.sumsqr(ocp.u(k + 1) - ocp.u(k))
+                                                for k in range(N)))
+        ocp.add_cost("joint_speed", speed * sum(ca.sumsqr(ocp.v(k)) for k in range(N)))
+        q_ref_end = from_start * ocp.q(0) + (1 - from_start) * q_end_ref
+        start_hand, end_hand = ocp.hand(0), ocp.hand_at(q_ref_end)
+        deviation = 0
+        for k in range(N + 1):
+            ref = start_hand + (k / N) * (end_hand - start_hand)
+            deviation += ca.sumsqr(ocp.hand(k)[[0, 2]] - ref[[0, 2]])
+        ocp.add_cost("straight_path", straight * deviation)
+
+        ocp.add_constraint("hand not behind head", {k: ocp.hand(k)[0] for k in range(N + 1)})
+        if not planar:
+            ocp.add_constraint("hand on bar", {k: ocp.hand(k)[1] - ocp.hand(0)[1]
+                                               for k in range(1, N + 1)})
+        ocp.build()
+
+
+@functools.lru_cache(maxsize=16)
+def bench_problem(topology, planar: bool, intervals: int, scheme: str) -> BenchProblem:
+    return BenchProblem(dynamics_for(topology), planar, intervals, scheme)
+
+
+# --- one plan -----------------------------------------------------------------------
+
+def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
+    t0 = time.perf_counter()
+    arm = ArmModel.build(subject, settings.model, settings.inertia)
+    model_build_s = time.perf_counter() - t0
+    _check_settings(settings, arm)
+    t0 = time.perf_counter()
+    problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
+                            settings.scheme)
+    nlp_build_s = time.perf_counter() - t0
+    weights = settings.weights or default_weights(subject, arm)
+    start_yaw = resolve_start_yaw(arm, settings)
+    solution = problem.ocp.solve(_parameters(arm, settings, weights),
+                                 *_bounds(arm, settings, start_yaw),
+                                 *initial_guess(arm, settings, start_yaw),
+                                 _constraint_bounds(settings))
+    timings = {"model_build_s": model_build_s, "nlp_build_s": nlp_build_s,
+               "nlp_first_build_s": problem.ocp.build_s}
+    return _to_plan(arm, settings, weights, solution, problem, timings)
+
+
+def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
+    if settings.hand_on_bar not in HAND_ON_BAR:
+        raise PlanningError(f"hand_on_bar must be one of {', '.join(HAND_ON_BAR)}, "
+                            f"got {settings.hand_on_bar!r}")
+    if not settings.duration_s > 0:
+        raise PlanningError(f"duration must be positive, got {settings.duration_s} s")
+    if settings.weights is not None:
+        if len(settings.weights) != arm.nq:
+            raise PlanningError(f"Model {arm.model_name} needs {arm.nq} weights "
+                                f"({', '.join(arm.joint_names)}), got {len(settings.weights)}")
+        if any(not (w > 0 and math.isfinite(w)) for w in settings.weights):
+            raise PlanningError(f"weights must be positive numbers, got {settings.weights}")
+    if arm.layout.planar and (settings.grip != "free" or settings.start_yaw_rad is not None):
+        raise PlanningError(f"Model {arm.model_name} is planar: its grip is the shoulder "
+                            "width (100 %); use Model B to set a grip")
+
+
+def resolve_start_yaw(arm: ArmModel, settings: PlanSettings):
+    """The fixed start yaw (rad), or None when it is a decision of the plan."""
+    if arm.layout.planar:
+        return None
+    if settings.start_yaw_rad is not None:
+        return float(settings.start_yaw_rad)
+    if settings.grip == "free":
+        return None
+    return yaw_for_grip(arm, float(settings.grip))
+
+
+def start_pose(arm: ArmModel, yaw: float = 0.0) -> np.ndarray:
+    pose = dict(START_POSE_RAD, **{YAW: yaw})
+    return np.array([pose[name] for name in arm.chain_names])
+
+
+def end_pose(arm: ArmModel, yaw: float = 0.0) -> np.ndarray:
+    pose = dict(END_POSE_RAD, **{YAW: yaw})
+    return np.array([pose[name] for name in arm.chain_names])
+
+
+def grip_at_yaw(arm: ArmModel, yaw: float) -> tuple[float, float]:
+    """(cm, %) grip of the start pose with this yaw, from Pinocchio's kinematics."""
+    lateral = arm.hand_positions(start_pose(arm, yaw))[0, 1]
+    return report.grip_width(lateral, arm.subject.biacromial_m)
+
+
+def yaw_for_grip(arm: ArmModel, grip_pct: float) -> float:
+    """Start yaw that puts the hands at `grip_pct` of biacromial width (bisection: the
+    lateral hand offset grows monotonically with the yaw over its range)."""
+    low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
+    narrowest, widest = grip_at_yaw(arm, low)[1], grip_at_yaw(arm, high)[1]
+    if not narrowest <= grip_pct <= widest:
+        hint = (" (a grip inside shoulder width needs a negative yaw, outside the "
+                "formulation's range)" if grip_pct < narrowest else "")
+        raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
+                            f"pose: possible {narrowest:.1f}-{widest:.1f} % of biacromial{hint}")
+    for _ in range(60):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if grip_at_yaw(arm, mid)[1] < grip_pct else (low, mid)
+    return 0.5 * (low + high)
+
+
+def _parameters(arm: ArmModel, settings: PlanSettings, weights) -> dict:
+    from_start = np.array([1.0 if name == YAW else 0.0 for name in arm.chain_names])
+    return {"model": arm.parameters,
+            "dt": settings.duration_s / settings.intervals,
+            "torque_weights": arm.from_study(np.asarray(weights, float)),
+            "smoothness_weight": SMOOTHNESS_WEIGHT,
+            "joint_speed_weight": JOINT_SPEED_WEIGHT,
+            "straight_path_weight": 1.0 if settings.straight_path else 0.0,
+            "reference_end_q": end_pose(arm),
+            "reference_from_start": from_start}
+
+
+def _bounds(arm: ArmModel, settings: PlanSettings, start_yaw):
+    q_low, q_high, v_max, tau_max = arm.limits()
+    knots = settings.intervals + 1
+    x_low = np.tile(np.concatenate([q_low, -v_max]), (knots, 1))
+    x_high = np.tile(np.concatenate([q_high, v_max]), (knots, 1))
+    nq = arm.nq
+    for knot, pose in ((0, START_POSE_RAD), (-1, END_POSE_RAD)):
+        for name, value in pose.items():
+            if name in arm.chain_names:
+                x_low[knot, arm.chain_index(name)] = x_high[knot, arm.chain_index(name)] = value
+        x_low[knot, nq:] = x_high[knot, nq:] = 0.0          # at rest at both ends
+    if start_yaw is not None:
+        x_low[0, arm.chain_index(YAW)] = x_high[0, arm.chain_index(YAW)] = start_yaw
+    u_high = np.tile(tau_max, (knots, 1))
+    return (x_low, x_high), (-u_high, u_high)
+
+
+def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw):
+    """The study's initial guess (formulation, "Transcription and solver")."""
+    knots = settings.intervals + 1
+    q = np.linspace(start_pose(arm, start_yaw or 0.0), end_pose(arm, 0.0), knots)
+    if YAW in arm.chain_names:
+        yaw = 0.0 if start_yaw is None else start_yaw
+        q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
+    if arm.layout.planar:
+        pitch = arm.chain_index("shoulder_pitch")
+        rising = knots // 2
+        q[:rising, pitch] = np.linspace(START_POSE_RAD["shoulder_pitch"],
+                                        END_POSE_RAD["shoulder_pitch"], rising)
+        q[rising:, pitch] = END_POSE_RAD["shoulder_pitch"]
+    x = np.hstack([q, np.zeros_like(q)])
+    return x, np.zeros((knots, arm.nq))
+
+
+def _constraint_bounds(settings: PlanSettings) -> dict:
+    band = BAR_TOLERANCE_M if settings.hand_on_bar == "soft" else 0.0
+    return {"hand not behind head": (0.0, np.inf), "hand on bar": (-band, band)}
+
+
+def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
+    dt = settings.duration_s / settings.intervals
+    nq, joints = arm.nq, arm.joint_names
+    q, v = solution.x[:, :nq], solution.x[:, nq:]
+    hand = arm.hand_positions(q)
+    grip_cm, grip_pct = report.grip_width(hand[0, 1], arm.subject.biacromial_m)
+    deviation = report.path_deviation(hand)
+    yaw = arm.chain_index(YAW) if YAW in arm.chain_names else None
+    errors = report.collocation_errors(arm, problem.ocp.transcription, solution.x, solution.u, dt)
+    tau = arm.to_study(solution.u)
+    warnings = []
+    if not solution.success:
+        warnings.append(f"IPOPT did not converge: {solution.status}")
+    if np.max(errors) > report.COLLOCATION_TOLERANCE:
+        warnings.append(f"collocation error {np.max(errors):.2e} exceeds "
+                        f"{report.COLLOCATION_TOLERANCE:.0e}")
+    return report.Plan(
+        subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
+        settings=settings.to_dict(), joints=joints,
+        weights=dict(zip(joints, map(float, weights))),
+        time_s=np.linspace(0.0, settings.duration_s, settings.intervals + 1),
+        q_rad=arm.to_study(q), v_rad_s=arm.to_study(v), tau_Nm=tau, hand_path_m=hand,
+        effort_Nms=report.efforts(tau, dt, joints), peak_torque_Nm=report.peak_torques(tau, joints),
+        yaw_start_deg=None if yaw is None else math.degrees(q[0, yaw]),
+        yaw_end_deg=None if yaw is None else math.degrees(q[-1, yaw]),
+        grip_width_cm=grip_cm, grip_width_pct=grip_pct,
+        path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
+        collocation_errors=errors, objective=solution.objective, cost_terms=solution.cost_terms,
+        solver={"status": solution.status, "success": solution.success,
+                "iterations": solution.iterations, "solve_s": solution.solve_s, **timings},
+        warnings=warnings)

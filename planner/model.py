@@ -1,0 +1,99 @@
+"""A subject's arm: URDF text -> Pinocchio model -> symbolic dynamics, plus joint order.
+
+Pinocchio's q follows the kinematic chain; users read joints in the study's order.
+`ArmModel.to_study` / `from_study` are the one place that maps between the two.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+import urdf
+from .dynamics import SymbolicDynamics, Topology, build_dynamics, model_parameters, topology_of
+
+
+@functools.lru_cache(maxsize=None)
+def dynamics_for(topology: Topology) -> SymbolicDynamics:
+    """Symbolic functions are built once per topology and shared by all subjects."""
+    return build_dynamics(topology)
+
+
+@dataclass(frozen=True, eq=False)
+class ArmModel:
+    subject: object
+    model_name: str            # 'A' | 'A3' | 'B'
+    inertia: str               # 'study' | 'anatomical'
+    urdf_text: str
+    pin_model: pin.Model
+    layout: urdf.ArmLayout
+    dynamics: SymbolicDynamics
+    parameters: np.ndarray     # the `model` input of the symbolic functions
+
+    @classmethod
+    def build(cls, subject, model_name: str = "B", inertia: str = "study") -> "ArmModel":
+        text = urdf.generate_urdf(subject, model_name, inertia)
+        model = pin.buildModelFromXML(text)
+        topology = topology_of(model, "hand")
+        dynamics = dynamics_for(topology)
+        return cls(subject, model_name, inertia, text, model, urdf.layout(model_name), dynamics,
+                   model_parameters(model, topology))
+
+    # --- joint order -------------------------------------------------------------------
+    @property
+    def joint_names(self) -> tuple:
+        """Joint names in the order users see them (the study's order)."""
+        return self.layout.study_order
+
+    @property
+    def chain_names(self) -> tuple:
+        return tuple(self.pin_model.names[1:])
+
+    @functools.cached_property
+    def _study_index(self) -> np.ndarray:
+        chain = self.chain_names
+        return np.array([chain.index(name) for name in self.joint_names])
+
+    def to_study(self, values) -> np.ndarray:
+        """Reorder the last axis from chain (Pinocchio) order to study order."""
+        return np.asarray(values)[..., self._study_index]
+
+    def from_study(self, values) -> np.ndarray:
+        """Reorder the last axis from study order to chain (Pinocchio) order."""
+        values = np.asarray(values)
+        out = np.empty_like(values, dtype=float)
+        out[..., self._study_index] = values
+        return out
+
+    def chain_index(self, joint: str) -> int:
+        return self.chain_names.index(joint)
+
+    # --- numeric truth (Pinocchio) -----------------------------------------------------
+    @property
+    def nq(self) -> int:
+        return self.pin_model.nq
+
+    def limits(self):
+        """(q_low, q_high, v_max, tau_max) in chain order, from the URDF via Pinocchio."""
+        m = self.pin_model
+        return (np.array(m.lowerPositionLimit), np.array(m.upperPositionLimit),
+                np.array(m.velocityLimit), np.array(m.effortLimit))
+
+    @functools.cached_property
+    def _data(self) -> pin.Data:
+        return self.pin_model.createData()
+
+    def hand_positions(self, q_chain: np.ndarray) -> np.ndarray:
+        """Hand position (m) at each row of q (chain order), by Pinocchio."""
+        data = self._data
+        frame = self.pin_model.getFrameId("hand")
+        out = []
+        for q in np.atleast_2d(q_chain):
+            pin.framesForwardKinematics(self.pin_model, data, q)
+            out.append(np.array(data.oMf[frame].translation))
+        return np.array(out)
+
+    def forward_dynamics(self, q, v, tau) -> np.ndarray:
+        return np.array(pin.aba(self.pin_model, self._data, q, v, tau))

@@ -1,0 +1,154 @@
+"""The answer for one lifter: trajectory, torques, bar path, grip, efforts, diagnostics.
+
+Every reported number is recomputed from the solution with Pinocchio's numeric
+algorithms, not read back from the NLP, so a plan also checks the solver.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+# A path whose hand strays more than this from the straight start-end line (horizontal
+# distance at equal height) is called a J-curve.
+J_CURVE_THRESHOLD_CM = 2.0
+# Largest interval defect (rad, rad/s), re-evaluated with Pinocchio, that a plan may
+# have and still count as a solution of the dynamics.
+COLLOCATION_TOLERANCE = 1e-6
+
+
+@dataclass
+class Plan:
+    subject: dict
+    model: str
+    inertia: str
+    settings: dict
+    joints: tuple                 # names, study order; all per-joint arrays use it
+    weights: dict
+    time_s: np.ndarray
+    q_rad: np.ndarray             # (N+1, n)
+    v_rad_s: np.ndarray
+    tau_Nm: np.ndarray
+    hand_path_m: np.ndarray       # (N+1, 3)
+    effort_Nms: dict
+    peak_torque_Nm: dict
+    yaw_start_deg: float | None
+    yaw_end_deg: float | None
+    grip_width_cm: float
+    grip_width_pct: float
+    path_deviation_cm: float
+    path_shape: str
+    collocation_errors: np.ndarray   # (N,) max |defect| per interval
+    objective: float
+    cost_terms: dict
+    solver: dict
+    warnings: list = field(default_factory=list)
+
+    @property
+    def max_collocation_error(self) -> float:
+        return float(np.max(self.collocation_errors))
+
+    @property
+    def status(self) -> str:
+        return "solved" if self.solver.get("success") and not self.warnings else "failed"
+
+    def to_dict(self) -> dict:
+        return {
+            "status": self.status,
+            "subject": self.subject,
+            "model": self.model,
+            "inertia": self.inertia,
+            "settings": self.settings,
+            "joints": list(self.joints),
+            "weights": self.weights,
+            "time_s": _round(self.time_s),
+            "q_rad": _round(self.q_rad),
+            "v_rad_s": _round(self.v_rad_s),
+            "tau_Nm": _round(self.tau_Nm),
+            "hand_path_m": _round(self.hand_path_m),
+            "effort_Nms": self.effort_Nms,
+            "peak_torque_Nm": self.peak_torque_Nm,
+            "yaw_start_deg": self.yaw_start_deg,
+            "yaw_end_deg": self.yaw_end_deg,
+            "grip_width_cm": self.grip_width_cm,
+            "grip_width_pct": self.grip_width_pct,
+            "path_deviation_cm": self.path_deviation_cm,
+            "path_shape": self.path_shape,
+            "path_shape_threshold_cm": J_CURVE_THRESHOLD_CM,
+            "max_collocation_error": self.max_collocation_error,
+            "collocation_tolerance": COLLOCATION_TOLERANCE,
+            "collocation_errors": _round(self.collocation_errors),
+            "objective": self.objective,
+            "cost_terms": self.cost_terms,
+            "solver": self.solver,
+            "warnings": list(self.warnings),
+        }
+
+    def trajectory_header(self) -> list:
+        cols = ["time_s"]
+        for prefix, unit in (("q", "rad"), ("v", "rad_s"), ("tau", "Nm")):
+            cols += [f"{prefix}_{joint}_{unit}" for joint in self.joints]
+        return cols + ["hand_x_m", "hand_y_m", "hand_z_m"]
+
+    def trajectory_rows(self) -> np.ndarray:
+        return np.column_stack([self.time_s, self.q_rad, self.v_rad_s, self.tau_Nm,
+                                self.hand_path_m])
+
+
+def _round(values, digits=12):
+    """JSON-friendly lists; rounding keeps files small and stable across runs."""
+    return np.round(np.asarray(values, dtype=float), digits).tolist()
+
+
+# --- the reported quantities --------------------------------------------------------
+
+def efforts(tau: np.ndarray, dt: float, joints) -> dict:
+    """Absolute torque effort per joint: sum over all knots of |tau| dt (N m s)."""
+    return {joint: float(np.sum(np.abs(tau[:, j])) * dt) for j, joint in enumerate(joints)}
+
+
+def peak_torques(tau: np.ndarray, joints) -> dict:
+    return {joint: float(np.max(np.abs(tau[:, j]))) for j, joint in enumerate(joints)}
+
+
+def grip_width(lateral_offset_m: float, biacromial_m: float) -> tuple[float, float]:
+    """(cm, % of biacromial) for hands `lateral_offset_m` outside each shoulder."""
+    width = biacromial_m + 2.0 * abs(lateral_offset_m)
+    return 100.0 * width, 100.0 * width / biacromial_m
+
+
+def path_deviation(hand_path: np.ndarray) -> float:
+    """Largest horizontal distance (m) of the path from the straight start-end line.
+
+    Each hand point is compared with the point of the line at the same height, so a
+    path that first drifts towards the head and then rises (a J-curve) scores its drift.
+    """
+    start, end = hand_path[0], hand_path[-1]
+    rise = end[2] - start[2]
+    if abs(rise) < 1e-9:
+        s = np.linspace(0.0, 1.0, len(hand_path))
+    else:
+        s = np.clip((hand_path[:, 2] - start[2]) / rise, 0.0, 1.0)
+    line = start + s[:, None] * (end - start)
+    return float(np.max(np.linalg.norm((hand_path - line)[:, :2], axis=1)))
+
+
+def path_shape(deviation_m: float) -> str:
+    return "J-curve" if 100.0 * deviation_m > J_CURVE_THRESHOLD_CM else "straight"
+
+
+def collocation_errors(arm, transcription, x: np.ndarray, u: np.ndarray, dt: float) -> np.ndarray:
+    """Max |defect| of each interval, re-evaluated with Pinocchio's numeric ABA."""
+    nq = arm.nq
+
+    def f(state, control):
+        q, v = state[:nq], state[nq:]
+        return np.concatenate([v, arm.forward_dynamics(q, v, control)])
+
+    return np.array([np.max(np.abs(transcription.defect(f, x[k], x[k + 1], u[k], u[k + 1], dt)))
+                     for k in range(len(x) - 1)])
+
+
+def degrees(angle_rad: float | None) -> float | None:
+    return None if angle_rad is None else math.degrees(angle_rad)

@@ -1,0 +1,69 @@
+"""Direct-collocation transcriptions behind one small interface.
+
+A transcription turns the dynamics x' = f(x, u) on one interval [t_k, t_k + dt]
+into a defect (zero when the interval is consistent) and integrates a running cost.
+The same code serves the symbolic NLP (CasADi) and the numeric re-check of a
+solution (NumPy), so the defect a plan reports is the one the solver drove to zero.
+"""
+from __future__ import annotations
+
+
+class Transcription:
+    name: str
+    order: int
+
+    def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
+        """x1 - (x0 + integral of f): f(x, u) -> x'; f0, f1 may be given to reuse knots."""
+        raise NotImplementedError
+
+    def integrate(self, l0, l1, lm, dt):
+        """Quadrature of a running cost from its knot values (and midpoint value lm)."""
+        raise NotImplementedError
+
+    def midpoint_control(self, u0, u1):
+        return 0.5 * (u0 + u1)
+
+
+class HermiteSimpson(Transcription):
+    """Compressed Hermite-Simpson (formulation, "Transcription and solver")."""
+    name = "hermite-simpson"
+    order = 4
+    uses_midpoint = True
+
+    def midpoint_state(self, x0, x1, f0, f1, dt):
+        return 0.5 * (x0 + x1) + dt / 8.0 * (f0 - f1)
+
+    def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
+        f0 = f(x0, u0) if f0 is None else f0
+        f1 = f(x1, u1) if f1 is None else f1
+        fm = f(self.midpoint_state(x0, x1, f0, f1, dt), self.midpoint_control(u0, u1))
+        return x1 - x0 - dt / 6.0 * (f0 + 4.0 * fm + f1)
+
+    def integrate(self, l0, l1, lm, dt):
+        return dt / 6.0 * (l0 + 4.0 * lm + l1)
+
+
+class Trapezoidal(Transcription):
+    """Trapezoidal collocation: cheaper, second order; a cross-check of Hermite-Simpson."""
+    name = "trapezoidal"
+    order = 2
+    uses_midpoint = False
+
+    def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
+        f0 = f(x0, u0) if f0 is None else f0
+        f1 = f(x1, u1) if f1 is None else f1
+        return x1 - x0 - dt / 2.0 * (f0 + f1)
+
+    def integrate(self, l0, l1, lm, dt):
+        return dt / 2.0 * (l0 + l1)
+
+
+TRANSCRIPTIONS = {t.name: t for t in (HermiteSimpson(), Trapezoidal())}
+
+
+def transcription(name: str) -> Transcription:
+    try:
+        return TRANSCRIPTIONS[name]
+    except KeyError:
+        raise ValueError(f"unknown scheme {name!r}; choose one of "
+                         f"{', '.join(TRANSCRIPTIONS)}") from None
