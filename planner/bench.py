@@ -251,6 +251,7 @@ def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
     if np.max(errors) > report.COLLOCATION_TOLERANCE:
         warnings.append(f"collocation error {np.max(errors):.2e} exceeds "
                         f"{report.COLLOCATION_TOLERANCE:.0e}")
+    notes = _bound_notes(arm, settings, q, start_yaw_free=YAW in arm.chain_names and resolve_start_yaw(arm, settings) is None)
     return report.Plan(
         subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
         settings=settings.to_dict(), joints=joints,
@@ -262,7 +263,26 @@ def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
         yaw_end_deg=None if yaw is None else math.degrees(q[-1, yaw]),
         grip_width_cm=grip_cm, grip_width_pct=grip_pct,
         path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
+        skeleton_m=arm.skeleton(q), urdf_text=arm.urdf_text,
         collocation_errors=errors, objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
                 "iterations": solution.iterations, "solve_s": solution.solve_s, **timings},
-        warnings=warnings)
+        warnings=warnings, notes=notes)
+
+
+def _bound_notes(arm, settings, q, start_yaw_free: bool) -> list:
+    """Free decisions that ended on a bound: often a degenerate local optimum."""
+    q_low, q_high = arm.limits()[:2]
+    notes = []
+    if start_yaw_free:
+        yaw = arm.chain_index(YAW)
+        if min(abs(q[0, yaw] - q_low[yaw]), abs(q[0, yaw] - q_high[yaw])) < 1e-4:
+            notes.append(f"the start yaw sits on its bound ({math.degrees(q[0, yaw]):.0f} deg): "
+                         "the grip is at the edge of the allowed range, a likely degenerate "
+                         "local optimum")
+    interior = q[1:-1]
+    for j, name in enumerate(arm.chain_names):
+        at_bound = np.sum((interior[:, j] - q_low[j] < 1e-4) | (q_high[j] - interior[:, j] < 1e-4))
+        if at_bound:
+            notes.append(f"{name} is at its range-of-motion bound at {at_bound} interior knots")
+    return notes

@@ -95,5 +95,22 @@ class ArmModel:
             out.append(np.array(data.oMf[frame].translation))
         return np.array(out)
 
+    def skeleton(self, q_chain: np.ndarray) -> np.ndarray:
+        """(knots, points, 3) positions of shoulder, elbow, [wrist,] hand, by Pinocchio.
+
+        Joints placed at their parent's origin (Model B's yaw sits on the pitch joint)
+        add no point.
+        """
+        model, data = self.pin_model, self._data
+        joints = [j for j in range(1, model.njoints)
+                  if j == 1 or np.linalg.norm(model.jointPlacements[j].translation) > 0]
+        frame = model.getFrameId("hand")
+        out = []
+        for q in np.atleast_2d(q_chain):
+            pin.framesForwardKinematics(model, data, q)
+            out.append([np.array(data.oMi[j].translation) for j in joints]
+                       + [np.array(data.oMf[frame].translation)])
+        return np.array(out)
+
     def forward_dynamics(self, q, v, tau) -> np.ndarray:
         return np.array(pin.aba(self.pin_model, self._data, q, v, tau))

@@ -173,7 +173,7 @@ class OptimalControlProblem:
         stats = self._solver.stats()
         w = np.array(result["x"]).ravel()
         x, u = self._unpack_knots(w)
-        costs = [float(c) for c in self._cost_function(w, p)]
+        costs = [float(c) for c in self._cost_function.call([w, p])]
         return OcpSolution(x, u, float(result["f"]), dict(zip(self._costs, costs)),
                            self._constraint_report(np.array(result["g"]).ravel(), lbg, ubg),
                            stats["return_status"], bool(stats["success"]),

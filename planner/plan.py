@@ -43,7 +43,10 @@ class Plan:
     objective: float
     cost_terms: dict
     solver: dict
-    warnings: list = field(default_factory=list)
+    skeleton_m: np.ndarray = None        # (N+1, points, 3): shoulder, elbow, ..., hand
+    urdf_text: str = ""
+    warnings: list = field(default_factory=list)   # make the plan fail
+    notes: list = field(default_factory=list)      # worth knowing, not a failure
 
     @property
     def max_collocation_error(self) -> float:
@@ -83,6 +86,7 @@ class Plan:
             "cost_terms": self.cost_terms,
             "solver": self.solver,
             "warnings": list(self.warnings),
+            "notes": list(self.notes),
         }
 
     def trajectory_header(self) -> list:

@@ -1,0 +1,89 @@
+"""All user-file I/O of plan-lift: reading subject YAML, writing output folders atomically."""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import shutil
+import tempfile
+from pathlib import Path
+
+import yaml
+
+from planner.subject import Subject, SubjectError
+
+
+class UserError(Exception):
+    """Bad input or usage: printed without a traceback, exit code 2."""
+
+
+def read_subject(path: str | os.PathLike) -> Subject:
+    path = Path(path)
+    if not path.exists():
+        raise UserError(f"{path}: no such file")
+    if path.is_dir():
+        raise UserError(f"{path}: is a directory, expected a subject YAML file")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise UserError(f"{path}: cannot read: {error}") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(error, "problem", None) or str(error)
+        raise UserError(f"{path}: invalid YAML{where}: {problem}") from None
+    try:
+        return Subject.from_mapping(data, source=str(path))
+    except SubjectError as error:
+        raise UserError(str(error)) from None
+
+
+def plan_files(plan, figures: dict) -> dict:
+    """file name -> bytes for one plan's output folder."""
+    files = {"plan.json": (json.dumps(plan.to_dict(), indent=1) + "\n").encode(),
+             "trajectory.csv": _csv_bytes(plan.trajectory_header(), plan.trajectory_rows()),
+             f"{plan.subject['name']}-model-{plan.model}.urdf": plan.urdf_text.encode()}
+    files.update({f"{name}.png": data for name, data in figures.items()})
+    return files
+
+
+def _csv_bytes(header, rows) -> bytes:
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator="\n")
+    writer.writerow(header)
+    writer.writerows([[repr(float(x)) for x in row] for row in rows])
+    return buffer.getvalue().encode()
+
+
+def write_folder(out_dir: str | os.PathLike, files: dict, force: bool = False) -> Path:
+    """Write `files` into `out_dir` all at once.
+
+    Everything goes into a temporary folder beside the target, which is renamed into
+    place only when complete, so an interrupted run leaves no half-written output and
+    an existing folder is replaced (with `force`) only by a complete one.
+    """
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not force:
+        raise UserError(f"{out_dir}: output folder exists; use --force to replace it "
+                        "or --out to choose another")
+    if out_dir.exists() and not out_dir.is_dir():
+        raise UserError(f"{out_dir}: exists and is not a folder")
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
+    try:
+        for name, data in files.items():
+            (staging / name).write_bytes(data)
+        if out_dir.exists():
+            retired = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.old.", dir=out_dir.parent))
+            os.replace(out_dir, retired / "previous")
+            os.replace(staging, out_dir)
+            shutil.rmtree(retired, ignore_errors=True)
+        else:
+            os.replace(staging, out_dir)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging, ignore_errors=True)
+    return out_dir

@@ -1,0 +1,186 @@
+"""plan-lift command line.
+
+    plan-lift SUBJECT.yaml [options]     plan one lifter (the main job)
+    plan-lift COMMAND ...                 other jobs, as they are added (see SUBCOMMANDS)
+
+Exit codes: 0 success, 1 the solver failed, 2 bad input or usage.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+
+from .files import UserError, plan_files, read_subject, write_folder
+
+EXIT_OK, EXIT_SOLVER_FAILED, EXIT_BAD_INPUT = 0, 1, 2
+DEFAULT_OUT = "plan-lift-out"
+
+# name -> (one-line help, function(argv) -> exit code); later commands register here.
+SUBCOMMANDS: dict = {}
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that raises instead of exiting, so main() owns exit codes and output."""
+
+    def error(self, message):
+        raise UserError(f"{self.prog}: {message}\n{self.format_usage().rstrip()}")
+
+
+def _grip(text: str):
+    if text == "free":
+        return "free"
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected 'free' or a percentage of biacromial "
+                                         f"width, got {text!r}") from None
+    if not 50.0 <= value <= 300.0:
+        raise argparse.ArgumentTypeError(f"grip {value:g} % is outside 50-300 % of "
+                                         "biacromial width")
+    return value
+
+
+def _weights(text: str):
+    try:
+        values = tuple(float(part) for part in text.split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected comma-separated numbers in the study's "
+                                         f"joint order, e.g. 5,5,1; got {text!r}") from None
+    if any(not v > 0 for v in values):
+        raise argparse.ArgumentTypeError(f"weights must be positive, got {text!r}")
+    return values
+
+
+def _positive(kind):
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a {kind.__name__}, got {text!r}") from None
+        if not value > 0:
+            raise argparse.ArgumentTypeError(f"must be positive, got {text!r}")
+        return value
+    return parse
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="plan-lift", description=(
+        "Plan the safest bench-press technique (bar path, grip) for one lifter. "
+        "Commands: " + (", ".join(SUBCOMMANDS) or "none yet") + "."))
+    parser.add_argument("subject", help="subject YAML file (see examples/)")
+    parser.add_argument("--model", choices=("A", "A3", "B"), default="B",
+                        help="arm model: A (2D, 2 DoF), A3 (2D with wrist), B (3D, 3 DoF); default B")
+    parser.add_argument("--grip", type=_grip, default="free", metavar="free|PCT",
+                        help="'free' (the grip is a decision) or a grip width in %% of "
+                             "biacromial width, met exactly through the start yaw")
+    parser.add_argument("--straight-path", action="store_true",
+                        help="add the study's straight-bar-path cost term")
+    parser.add_argument("--hand-on-bar", choices=("soft", "exact"), default="soft",
+                        help="soft: the study's +-1 cm lateral band; exact: no lateral motion")
+    parser.add_argument("--inertia", choices=("study", "anatomical"), default="study",
+                        help="segment inertia: the study's values (default) or solid cylinders")
+    parser.add_argument("--weights", type=_weights, metavar="W1,W2,...",
+                        help="torque weights in the study's joint order (Model B: yaw, pitch, "
+                             "elbow); default from the subject's joint condition")
+    parser.add_argument("--intervals", type=_positive(int), default=100, metavar="N",
+                        help="collocation intervals (N+1 knots); default 100")
+    parser.add_argument("--duration", type=_positive(float), default=2.0, metavar="S",
+                        help="duration of the concentric phase in seconds; default 2")
+    parser.add_argument("--scheme", choices=("hermite-simpson", "trapezoidal"),
+                        default="hermite-simpson", help="collocation scheme")
+    parser.add_argument("--out", metavar="DIR",
+                        help=f"output folder; default {DEFAULT_OUT}/<subject name>/")
+    parser.add_argument("--force", action="store_true", help="replace an existing output folder")
+    parser.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    parser.add_argument("--json", action="store_true",
+                        help="print plan.json to stdout instead of the summary")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    return parser
+
+
+def settings_from_args(args):
+    from planner.bench import PlanSettings
+    return PlanSettings(model=args.model, grip=args.grip, straight_path=args.straight_path,
+                        hand_on_bar=args.hand_on_bar, inertia=args.inertia, weights=args.weights,
+                        intervals=args.intervals, duration_s=args.duration, scheme=args.scheme)
+
+
+def run_plan(argv) -> int:
+    args = build_parser().parse_args(argv)
+    from planner.bench import PlanningError, plan as make_plan
+    from planner.figures import plan_figures, png_bytes
+
+    subject = read_subject(args.subject)
+    out_dir = args.out or f"{DEFAULT_OUT}/{subject.name}"
+    try:
+        result = make_plan(subject, settings_from_args(args))
+    except PlanningError as error:
+        raise UserError(f"{args.subject}: {error}") from None
+    figures = {} if args.no_figures else {
+        name: png_bytes(fig) for name, fig in plan_figures(result).items()}
+    written = write_folder(out_dir, plan_files(result, figures), force=args.force)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=1))
+    else:
+        print(summary(result, written, len(figures)))
+    if result.status != "solved":
+        print("plan-lift: the plan FAILED: " + "; ".join(result.warnings), file=sys.stderr)
+        return EXIT_SOLVER_FAILED
+    return EXIT_OK
+
+
+def summary(plan, out_dir, n_figures: int) -> str:
+    s = plan.settings
+    lines = [f"plan-lift: {plan.subject['name']} - Model {plan.model}, {plan.inertia} inertia, "
+             f"{s['scheme']} N={s['intervals']}, T={s['duration_s']:g} s, grip {s['grip']}"]
+    grip = f"{plan.grip_width_cm:.1f} cm ({plan.grip_width_pct:.1f} % of biacromial)"
+    if plan.yaw_start_deg is not None:
+        grip += f"; shoulder yaw {plan.yaw_start_deg:.1f} deg at start, {plan.yaw_end_deg:.1f} at end"
+    lines.append(f"  grip width      {grip}")
+    lines.append(f"  bar path        {plan.path_shape}, {plan.path_deviation_cm:.2f} cm from the "
+                 "straight start-end line")
+    for joint in plan.joints:
+        lines.append(f"  {joint:<16}effort {plan.effort_Nms[joint]:6.3f} N·m·s, peak "
+                     f"{plan.peak_torque_Nm[joint]:6.2f} N·m, weight {plan.weights[joint]:g}")
+    solver = plan.solver
+    lines.append(f"  solver          {solver['status']}, {solver['iterations']} iterations, "
+                 f"solve {solver['solve_s']:.2f} s (model {solver['model_build_s']:.2f} s, "
+                 f"NLP build {solver['nlp_build_s']:.2f} s)")
+    lines.append(f"  collocation     max error {plan.max_collocation_error:.1e}")
+    for note in plan.notes:
+        lines.append(f"  note            {note}")
+    lines.append(f"  status          {plan.status}" + (
+        "" if not plan.warnings else " - " + "; ".join(plan.warnings)))
+    lines.append(f"  wrote           {out_dir}/ (plan.json, trajectory.csv, URDF, "
+                 f"{n_figures} figures)")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    debug = "--debug" in argv
+    try:
+        if argv and argv[0] in SUBCOMMANDS:
+            return SUBCOMMANDS[argv[0]][1](argv[1:])
+        if not argv or argv[0] in ("-h", "--help"):
+            if argv:
+                build_parser().print_help()
+                return EXIT_OK
+            raise UserError(build_parser().format_usage().rstrip()
+                            + "\nplan-lift: give a subject YAML file, e.g. examples/average.yaml")
+        return run_plan(argv)
+    except UserError as error:
+        if debug:
+            raise
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except SystemExit as done:      # argparse's --help
+        return int(done.code or 0)
+    except KeyboardInterrupt:
+        print("plan-lift: interrupted; no output was written", file=sys.stderr)
+        return 130
+
+
+def entry() -> None:
+    sys.exit(main())

@@ -1,0 +1,131 @@
+"""Figures of a plan (matplotlib, headless). Functions return figures; the CLI saves them."""
+from __future__ import annotations
+
+import numpy as np
+
+
+def _pyplot():
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    return plt
+
+
+AXIS_LABELS = {0: "x, towards the feet (cm)", 1: "y, lateral (cm)", 2: "z, up (cm)"}
+PROJECTIONS = (("side view (x-z)", 0, 2), ("top view (x-y)", 0, 1), ("front view (y-z)", 1, 2))
+
+
+def _title(plan) -> str:
+    return f"{plan.subject['name']}: Model {plan.model}, weights " + \
+        ", ".join(f"{w:g}" for w in plan.weights.values())
+
+
+def bar_path_3d(plan):
+    plt = _pyplot()
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    path = 100 * plan.hand_path_m
+    ax.plot(*path.T, color="C0", lw=2, label="bar (hand) path")
+    for knot, label, color in ((0, "start pose", "C2"), (-1, "end pose", "C3")):
+        arm = 100 * plan.skeleton_m[knot]
+        ax.plot(*arm.T, "-o", color=color, lw=3, ms=4, label=label)
+    ax.scatter([0], [0], [0], color="k", s=30, label="shoulder")
+    points = np.vstack([path, 100 * plan.skeleton_m.reshape(-1, 3)])
+    span = np.ptp(points, axis=0)
+    ax.set_box_aspect(np.maximum(span, 1.0))   # equal scale on all axes
+    for axis, setter in enumerate((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel)):
+        setter(AXIS_LABELS[axis])
+    ax.view_init(elev=20, azim=-60)
+    ax.set_title(f"Bar path in 3D\n{_title(plan)}")
+    ax.legend(loc="upper left", fontsize=8)
+    return fig
+
+
+def bar_path_projections(plan, others=()):
+    """Side, top and front projections; `others` are (label, plan) overlays."""
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.8))
+    series = [(f"{plan.subject['name']} ({plan.path_shape}, "
+               f"{plan.path_deviation_cm:.1f} cm)", plan)] + list(others)
+    for ax, (name, i, j) in zip(axes, PROJECTIONS):
+        for n, (label, p) in enumerate(series):
+            path = 100 * p.hand_path_m
+            ax.plot(path[:, i], path[:, j], color=f"C{n}", lw=2, label=label)
+            ax.plot(path[[0, -1], i], path[[0, -1], j], "--", color=f"C{n}", lw=1, alpha=0.6)
+            ax.plot(path[0, i], path[0, j], "o", color=f"C{n}", ms=5)
+        ax.plot(0, 0, "k+", ms=10)
+        ax.set_xlabel(AXIS_LABELS[i])
+        ax.set_ylabel(AXIS_LABELS[j])
+        ax.set_title(name)
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, loc="best")
+    fig.suptitle(f"Bar path projections (dashed: straight start-end line, o: start, "
+                 f"+: shoulder) - {_title(plan)}")
+    fig.tight_layout()
+    return fig
+
+
+def joint_angles(plan):
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for j, joint in enumerate(plan.joints):
+        ax.plot(plan.time_s, np.degrees(plan.q_rad[:, j]), lw=2, label=joint)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("joint angle (deg)")
+    ax.set_title(f"Joint angles - {_title(plan)}")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    return fig
+
+
+def torques(plan):
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for j, joint in enumerate(plan.joints):
+        ax.plot(plan.time_s, plan.tau_Nm[:, j], lw=2,
+                label=f"{joint} (effort {plan.effort_Nms[joint]:.2f} N·m·s, "
+                      f"weight {plan.weights[joint]:g})")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("joint torque (N·m)")
+    ax.set_title(f"Joint torques - {_title(plan)}")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def collocation_error(plan):
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(8, 4))
+    mid = 0.5 * (plan.time_s[:-1] + plan.time_s[1:])
+    ax.semilogy(mid, np.maximum(plan.collocation_errors, 1e-16), ".-", lw=1)
+    ax.axhline(plan.max_collocation_error, color="C3", ls="--",
+               label=f"max {plan.max_collocation_error:.1e}")
+    ax.set_xlabel("time (s), interval midpoint")
+    ax.set_ylabel("max |defect| per interval (rad, rad/s)")
+    ax.set_title(f"Collocation error, re-evaluated with Pinocchio - {_title(plan)}")
+    ax.grid(alpha=0.3, which="both")
+    ax.legend()
+    fig.tight_layout()
+    return fig
+
+
+PLAN_FIGURES = {"bar_path_3d": bar_path_3d, "bar_path_projections": bar_path_projections,
+                "joint_angles": joint_angles, "torques": torques,
+                "collocation_error": collocation_error}
+
+
+def plan_figures(plan) -> dict:
+    """name -> matplotlib figure, for every standard figure of one plan."""
+    return {name: make(plan) for name, make in PLAN_FIGURES.items()}
+
+
+def png_bytes(fig, dpi: int = 120) -> bytes:
+    import io
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=dpi)
+    _pyplot().close(fig)
+    return buffer.getvalue()

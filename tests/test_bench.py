@@ -1,0 +1,182 @@
+"""The flat-bench planner: published check values, consistency between models and
+schemes, re-integration of the solution, and the grip / hand-on-bar switches."""
+import math
+
+import numpy as np
+import pytest
+
+from planner import bench
+from planner.bench import PlanSettings, PlanningError, plan
+from planner.model import ArmModel
+from planner.subject import study_subject
+
+
+@pytest.fixture(scope="module")
+def a11(average):
+    return plan(average, PlanSettings(model="A"))
+
+
+@pytest.fixture(scope="module")
+def b11(average):
+    return plan(average, PlanSettings(model="B", start_yaw_rad=0.0))
+
+
+@pytest.fixture(scope="module")
+def case_elbow():
+    from cli.files import read_subject
+    from tests.conftest import EXAMPLES
+    return plan(read_subject(EXAMPLES / "case-elbow.yaml"))
+
+
+def _efforts(p):
+    return [round(p.effort_Nms[j], 2) for j in p.joints]
+
+
+def test_published_check_value_a11(a11):
+    assert a11.status == "solved"
+    assert _efforts(a11) == pytest.approx([5.79, 0.90], abs=0.0051)
+
+
+def test_published_check_value_b11(b11):
+    assert b11.status == "solved"
+    assert b11.joints == ("shoulder_yaw", "shoulder_pitch", "elbow")
+    assert _efforts(b11) == pytest.approx([0.00, 5.78, 0.90], abs=0.0051)
+    assert b11.yaw_start_deg == 0.0
+    assert b11.grip_width_pct == pytest.approx(100.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("fixture", ["a11", "b11", "case_elbow"])
+def test_solutions_are_collocation_consistent(fixture, request):
+    p = request.getfixturevalue(fixture)
+    assert p.max_collocation_error < 1e-7
+    assert p.solver["success"] and p.solver["iterations"] > 0
+
+
+def _rk4_interval(arm, x0, u0, u1, dt, steps=40):
+    """Integrate the dynamics (Pinocchio ABA) over one interval under the linearly
+    interpolated torque, which is the control the transcription assumes."""
+    nq = arm.nq
+
+    def f(x, s):
+        u = u0 + (u1 - u0) * s
+        return np.concatenate([x[nq:], arm.forward_dynamics(x[:nq], x[nq:], u)])
+
+    x, h = x0.copy(), 1.0 / steps
+    for i in range(steps):
+        s = i * h
+        k1 = f(x, s)
+        k2 = f(x + 0.5 * h * dt * k1, s + 0.5 * h)
+        k3 = f(x + 0.5 * h * dt * k2, s + 0.5 * h)
+        k4 = f(x + h * dt * k3, s + h)
+        x = x + h * dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
+
+
+@pytest.mark.parametrize("fixture", ["a11", "b11", "case_elbow"])
+def test_plan_reintegrated_interval_by_interval(fixture, request):
+    """Restart at each knot, integrate to the next; the whole 2 s cannot be integrated
+    open loop (the arm is an unstable pendulum)."""
+    p = request.getfixturevalue(fixture)
+    arm = ArmModel.build(study_subject(**{k: v for k, v in p.subject.items()}), p.model, p.inertia)
+    x = np.hstack([arm.from_study(p.q_rad), arm.from_study(p.v_rad_s)])
+    u = arm.from_study(p.tau_Nm)
+    dt = p.time_s[1] - p.time_s[0]
+    gaps = [np.max(np.abs(_rk4_interval(arm, x[k], u[k], u[k + 1], dt) - x[k + 1]))
+            for k in range(len(x) - 1)]
+    assert max(gaps) < 1e-5
+
+
+def test_model_b_with_yaw_held_at_zero_equals_model_a(average):
+    a = plan(average, PlanSettings(model="A", inertia="anatomical"))
+    b = plan(average, PlanSettings(model="B", inertia="anatomical", start_yaw_rad=0.0,
+                                   hand_on_bar="exact"))
+    assert np.max(np.abs(np.degrees(b.q_rad[:, 0]))) < 1e-3        # yaw stayed at 0
+    assert b.effort_Nms["shoulder_yaw"] < 1e-4
+    assert b.effort_Nms["shoulder_pitch"] == pytest.approx(a.effort_Nms["shoulder_pitch"], abs=1e-4)
+    assert b.effort_Nms["elbow"] == pytest.approx(a.effort_Nms["elbow"], abs=1e-4)
+
+
+def test_trapezoidal_cross_checks_hermite_simpson(average, a11):
+    trap = plan(average, PlanSettings(model="A", scheme="trapezoidal"))
+    assert trap.status == "solved"
+    for joint in a11.joints:
+        assert trap.effort_Nms[joint] == pytest.approx(a11.effort_Nms[joint], rel=0.02)
+
+
+def test_a3_has_a_wrist(average):
+    p = plan(average, PlanSettings(model="A3"))
+    assert p.status == "solved" and p.joints == ("shoulder_pitch", "elbow", "wrist")
+    assert p.q_rad[0, 2] == 0.0 and p.q_rad[-1, 2] == 0.0
+
+
+def test_fixed_grip_is_met_exactly_and_hand_stays_on_bar(average):
+    p = plan(average, PlanSettings(model="B", grip=150.0, hand_on_bar="exact"))
+    assert p.status == "solved"
+    assert p.grip_width_pct == pytest.approx(150.0, abs=1e-6)
+    assert np.ptp(p.hand_path_m[:, 1]) < 1e-6
+    soft = plan(average, PlanSettings(model="B", grip=150.0))
+    assert np.max(np.abs(soft.hand_path_m[:, 1] - soft.hand_path_m[0, 1])) <= 0.01 + 1e-6
+    assert soft.grip_width_pct == pytest.approx(150.0, abs=1e-6)
+
+
+def test_unreachable_grip_is_refused(average):
+    arm = ArmModel.build(average, "B")
+    with pytest.raises(PlanningError, match="not reachable"):
+        bench.yaw_for_grip(arm, 400.0)
+    with pytest.raises(PlanningError, match="negative yaw"):
+        bench.yaw_for_grip(arm, 90.0)
+    with pytest.raises(PlanningError, match="planar"):
+        plan(average, PlanSettings(model="A", grip=150.0))
+    with pytest.raises(PlanningError, match="needs 3 weights"):
+        plan(average, PlanSettings(model="B", weights=(1.0, 1.0)))
+
+
+def _distance_from_straight_reference(p):
+    """The straight-path term of the formulation, evaluated on a plan's hand path."""
+    path = p.hand_path_m[:, [0, 2]]
+    s = np.linspace(0, 1, len(path))[:, None]
+    return float(np.sum((path - (path[0] + s * (path[-1] - path[0]))) ** 2))
+
+
+def test_straight_path_term_straightens_the_path(average, b11):
+    straight = plan(average, PlanSettings(model="B", start_yaw_rad=0.0, straight_path=True))
+    assert straight.status == "solved" and b11.cost_terms["straight_path"] == 0
+    assert straight.cost_terms["straight_path"] == pytest.approx(
+        _distance_from_straight_reference(straight), rel=1e-5)  # end ref uses the start yaw
+    assert _distance_from_straight_reference(straight) < 0.8 * _distance_from_straight_reference(b11)
+    assert straight.path_deviation_cm < b11.path_deviation_cm
+
+
+def test_free_start_yaw_is_a_decision(case_elbow):
+    assert case_elbow.settings["grip"] == "free"
+    assert case_elbow.weights == {"shoulder_yaw": 1.0, "shoulder_pitch": 1.0, "elbow": 5.0}
+    assert 0.0 <= case_elbow.yaw_start_deg <= 90.0
+    lateral = abs(case_elbow.hand_path_m[0, 1])
+    assert case_elbow.grip_width_cm == pytest.approx(100 * (0.35 + 2 * lateral))
+
+
+def test_one_nlp_per_problem_shape(average):
+    arm = ArmModel.build(average, "B")
+    first = bench.bench_problem(arm.dynamics.topology, False, 100, "hermite-simpson")
+    other = ArmModel.build(study_subject(upper_arm_m=0.33), "B")
+    assert bench.bench_problem(other.dynamics.topology, False, 100, "hermite-simpson") is first
+
+
+def test_default_weights_follow_joint_condition():
+    arm_b = ArmModel.build(study_subject(), "B")
+    arm_a = ArmModel.build(study_subject(), "A")
+    assert bench.default_weights(study_subject(shoulder="pain"), arm_b) == (5.0, 5.0, 1.0)
+    assert bench.default_weights(study_subject(elbow="injury"), arm_b) == (1.0, 1.0, 5.0)
+    assert bench.default_weights(study_subject(shoulder="injury"), arm_a) == (10.0, 1.0)
+    assert bench.default_weights(study_subject(), arm_a) == (1.0, 1.0)
+
+
+def test_path_deviation_and_shape():
+    from planner.plan import path_deviation, path_shape
+    z = np.linspace(0, 0.3, 31)
+    straight = np.column_stack([0.3 - z, np.zeros_like(z), z])
+    assert path_deviation(straight) == pytest.approx(0.0, abs=1e-12)
+    bowed = straight.copy()
+    bowed[:, 0] -= 0.05 * np.sin(np.pi * z / 0.3)
+    assert path_deviation(bowed) == pytest.approx(0.05, rel=1e-3)
+    assert path_shape(0.05) == "J-curve" and path_shape(0.005) == "straight"
