@@ -143,7 +143,7 @@ def test_straight_path_term_straightens_the_path(average, b11):
     assert straight.status == "solved" and b11.cost_terms["straight_path"] == 0
     assert straight.cost_terms["straight_path"] == pytest.approx(
         _distance_from_straight_reference(straight), rel=1e-5)  # end ref uses the start yaw
-    assert _distance_from_straight_reference(straight) < 0.8 * _distance_from_straight_reference(b11)
+    assert _distance_from_straight_reference(straight) < _distance_from_straight_reference(b11) - 0.05
     assert straight.path_deviation_cm < b11.path_deviation_cm
 
 
