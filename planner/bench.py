@@ -119,7 +119,8 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
                                  *_bounds(arm, settings, start_yaw),
                                  *initial_guess(arm, settings, start_yaw),
                                  _constraint_bounds(settings))
-    timings = {"model_build_s": model_build_s, "nlp_build_s": nlp_build_s,
+    timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
+               "nlp_build_s": nlp_build_s,
                "nlp_first_build_s": problem.ocp.build_s}
     return _to_plan(arm, settings, weights, solution, problem, timings)
 

@@ -1,0 +1,109 @@
+"""plan-lift end to end: examples, files, JSON, exit codes and error messages."""
+import csv
+import json
+
+import numpy as np
+import pytest
+
+from cli.main import EXIT_BAD_INPUT, EXIT_OK, main
+from tests.conftest import EXAMPLES
+
+EXAMPLE_FILES = sorted(p.name for p in EXAMPLES.glob("*.yaml"))
+
+
+def test_examples_shipped():
+    assert {"case-shoulder.yaml", "case-elbow.yaml", "average.yaml"} <= set(EXAMPLE_FILES)
+
+
+@pytest.mark.parametrize("example", EXAMPLE_FILES)
+def test_plan_each_example(example, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main([str(EXAMPLES / example), "--out", str(out)]) == EXIT_OK
+    printed = capsys.readouterr().out
+    assert "grip width" in printed and "effort" in printed and "Solve_Succeeded" in printed
+    files = {p.name for p in out.iterdir()}
+    name = example.removesuffix(".yaml")
+    assert {"plan.json", "trajectory.csv", f"{name}-model-B.urdf", "bar_path_3d.png",
+            "bar_path_projections.png", "joint_angles.png", "torques.png",
+            "collocation_error.png"} <= files
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]   # no staging left
+    plan = json.loads((out / "plan.json").read_text())
+    with open(out / "trajectory.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert len(rows) == len(plan["time_s"]) == 101
+    for j, joint in enumerate(plan["joints"]):
+        assert np.allclose([float(r[f"tau_{joint}_Nm"]) for r in rows],
+                           np.array(plan["tau_Nm"])[:, j], atol=1e-11)
+        assert np.allclose([float(r[f"q_{joint}_rad"]) for r in rows],
+                           np.array(plan["q_rad"])[:, j], atol=1e-11)
+        effort = np.sum(np.abs([float(r[f"tau_{joint}_Nm"]) for r in rows])) * 0.02
+        assert effort == pytest.approx(plan["effort_Nms"][joint], rel=1e-9)
+    assert np.allclose([[float(r[f"hand_{a}_m"]) for a in "xyz"] for r in rows],
+                       plan["hand_path_m"], atol=1e-11)
+    for key in ("model", "weights", "time_s", "q_rad", "v_rad_s", "tau_Nm", "hand_path_m",
+                "effort_Nms", "peak_torque_Nm", "yaw_start_deg", "yaw_end_deg", "grip_width_cm",
+                "grip_width_pct", "path_deviation_cm", "path_shape", "max_collocation_error",
+                "solver"):
+        assert key in plan
+    assert set(plan["solver"]) >= {"status", "iterations", "model_build_s", "nlp_build_s",
+                                   "solve_s"}
+    assert plan["status"] == "solved" and plan["max_collocation_error"] < 1e-7
+    assert (out / f"{name}-model-B.urdf").read_text().startswith("<?xml")
+
+
+def test_json_to_stdout_and_switches(tmp_path, capsys):
+    code = main([str(EXAMPLES / "average.yaml"), "--model", "A", "--weights", "10,1",
+                 "--intervals", "40", "--duration", "1.5", "--no-figures", "--json",
+                 "--out", str(tmp_path / "a")])
+    assert code == EXIT_OK
+    plan = json.loads(capsys.readouterr().out)
+    assert plan["model"] == "A" and plan["weights"] == {"shoulder_pitch": 10.0, "elbow": 1.0}
+    assert len(plan["time_s"]) == 41 and plan["time_s"][-1] == 1.5
+    assert plan["yaw_start_deg"] is None and plan["grip_width_pct"] == 100.0
+
+
+def test_existing_output_folder_needs_force(tmp_path, capsys):
+    out = tmp_path / "kept"
+    out.mkdir()
+    (out / "mine.txt").write_text("precious")
+    args = [str(EXAMPLES / "average.yaml"), "--model", "A", "--no-figures", "--out", str(out)]
+    assert main(args) == EXIT_BAD_INPUT
+    assert "exists; use --force" in capsys.readouterr().err
+    assert (out / "mine.txt").read_text() == "precious"
+    assert main(args + ["--force"]) == EXIT_OK
+    assert (out / "plan.json").exists() and not (out / "mine.txt").exists()
+
+
+@pytest.mark.parametrize("args, message", [
+    ([], "give a subject YAML file"),
+    (["missing.yaml"], "no such file"),
+    (["{examples}/average.yaml", "--grip", "wide"], "expected 'free' or a percentage"),
+    (["{examples}/average.yaml", "--weights", "1,x,1"], "comma-separated numbers"),
+    (["{examples}/average.yaml", "--weights", "1,1"], "needs 3 weights"),
+    (["{examples}/average.yaml", "--model", "C"], "invalid choice"),
+    (["{examples}/average.yaml", "--intervals", "0"], "must be positive"),
+    (["{examples}/average.yaml", "--grip", "290"], "not reachable"),
+    (["{examples}/average.yaml", "--model", "A", "--grip", "150"], "planar"),
+    (["{examples}"], "is a directory"),
+])
+def test_bad_input_exits_2_with_a_clear_message(args, message, tmp_path, capsys):
+    args = [a.format(examples=EXAMPLES) for a in args]
+    if args:
+        args += ["--out", str(tmp_path / "o")]
+    assert main(args) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert message in err and "Traceback" not in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_bad_subject_file_names_file_and_field(tmp_path, capsys):
+    subject = tmp_path / "s.yaml"
+    subject.write_text((EXAMPLES / "average.yaml").read_text().replace("0.2342", "23.42"))
+    assert main([str(subject), "--out", str(tmp_path / "o")]) == EXIT_BAD_INPUT
+    err = capsys.readouterr().err
+    assert str(subject) in err and "forearm_m" in err and "centimetres" in err
+
+
+def test_help_exits_0(capsys):
+    assert main(["--help"]) == EXIT_OK
+    assert "--grip" in capsys.readouterr().out
