@@ -22,7 +22,7 @@ def _title(plan) -> str:
 
 def bar_path_3d(plan):
     plt = _pyplot()
-    fig = plt.figure(figsize=(7, 6))
+    fig = plt.figure(figsize=(7.5, 7))
     ax = fig.add_subplot(projection="3d")
     path = 100 * plan.hand_path_m
     ax.plot(*path.T, color="C0", lw=2, label="bar (hand) path")
@@ -66,35 +66,30 @@ def bar_path_projections(plan, others=()):
     return fig
 
 
-def joint_angles(plan):
+def _per_joint_series(plan, values, labels, ylabel, title):
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(8, 4.5))
-    for j, joint in enumerate(plan.joints):
-        ax.plot(plan.time_s, np.degrees(plan.q_rad[:, j]), lw=2, label=joint)
-    ax.set_xlabel("time (s)")
-    ax.set_ylabel("joint angle (deg)")
-    ax.set_title(f"Joint angles - {_title(plan)}")
-    ax.grid(alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    return fig
-
-
-def torques(plan):
-    plt = _pyplot()
-    fig, ax = plt.subplots(figsize=(8, 4.5))
-    for j, joint in enumerate(plan.joints):
-        ax.plot(plan.time_s, plan.tau_Nm[:, j], lw=2,
-                label=f"{joint} (effort {plan.effort_Nms[joint]:.2f} N·m·s, "
-                      f"weight {plan.weights[joint]:g})")
+    for j, label in enumerate(labels):
+        ax.plot(plan.time_s, values[:, j], lw=2, label=label)
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("time (s)")
-    ax.set_ylabel("joint torque (N·m)")
-    ax.set_title(f"Joint torques - {_title(plan)}")
+    ax.set_ylabel(ylabel)
+    ax.set_title(f"{title} - {_title(plan)}")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=9)
     fig.tight_layout()
     return fig
+
+
+def joint_angles(plan):
+    return _per_joint_series(plan, np.degrees(plan.q_rad), plan.joints, "joint angle (deg)",
+                             "Joint angles")
+
+
+def torques(plan):
+    labels = [f"{joint} (effort {plan.effort_Nms[joint]:.2f} N·m·s, "
+              f"weight {plan.weights[joint]:g})" for joint in plan.joints]
+    return _per_joint_series(plan, plan.tau_Nm, labels, "joint torque (N·m)", "Joint torques")
 
 
 def collocation_error(plan):
@@ -126,6 +121,6 @@ def plan_figures(plan) -> dict:
 def png_bytes(fig, dpi: int = 120) -> bytes:
     import io
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=dpi)
+    fig.savefig(buffer, format="png", dpi=dpi, bbox_inches="tight")
     _pyplot().close(fig)
     return buffer.getvalue()
