@@ -16,8 +16,16 @@ from .files import UserError, plan_files, read_subject, write_folder
 EXIT_OK, EXIT_SOLVER_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_OUT = "plan-lift-out"
 
-# name -> (one-line help, function(argv) -> exit code); later commands register here.
-SUBCOMMANDS: dict = {}
+
+def _study(argv) -> int:
+    from . import study
+    return study.run(argv)
+
+
+# name -> (one-line help, function(argv) -> exit code)
+SUBCOMMANDS: dict = {
+    "study": ("rerun the source study's tests and answer its questions Q1-Q4", _study),
+}
 
 
 class _Parser(argparse.ArgumentParser):
@@ -50,6 +58,16 @@ def _weights(text: str):
     if any(not v > 0 for v in values):
         raise argparse.ArgumentTypeError(f"weights must be positive, got {text!r}")
     return values
+
+
+def _positive_or_zero(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be 0 or more, got {text!r}")
+    return value
 
 
 def _positive(kind):
@@ -148,8 +166,8 @@ def summary(plan, out_dir, n_figures: int) -> str:
                  f"solve {solver['solve_s']:.2f} s (model {solver['model_build_s']:.2f} s, "
                  f"NLP build {solver['nlp_build_s']:.2f} s)")
     lines.append(f"  collocation     max error {plan.max_collocation_error:.1e}")
-    for note in plan.notes:
-        lines.append(f"  note            {note}")
+    for flag in plan.bound_flags:
+        lines.append(f"  on a bound      {flag}")
     lines.append(f"  status          {plan.status}" + (
         "" if not plan.warnings else " - " + "; ".join(plan.warnings)))
     lines.append(f"  wrote           {out_dir}/ (plan.json, trajectory.csv, URDF, "

@@ -47,6 +47,9 @@ class PlanSettings:
     intervals: int = 100
     duration_s: float = 2.0
     scheme: str = "hermite-simpson"
+    # Start value of the yaw in the initial guess when the start yaw is free (the
+    # study's guess is 0); other values give the further starts of a multi-start.
+    yaw_guess_rad: float | None = None
 
     def to_dict(self) -> dict:
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
@@ -122,7 +125,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
                "nlp_build_s": nlp_build_s,
                "nlp_first_build_s": problem.ocp.build_s}
-    return _to_plan(arm, settings, weights, solution, problem, timings)
+    return _to_plan(arm, settings, weights, solution, problem, timings, start_yaw)
 
 
 def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
@@ -215,11 +218,13 @@ def _bounds(arm: ArmModel, settings: PlanSettings, start_yaw):
 
 
 def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw):
-    """The study's initial guess (formulation, "Transcription and solver")."""
+    """The study's initial guess (formulation, "Transcription and solver"): joints
+    linear from start to end; the yaw from its start value to half of it, its start
+    value being the fixed one, else `settings.yaw_guess_rad` (the study's: 0)."""
     knots = settings.intervals + 1
     q = np.linspace(start_pose(arm, start_yaw or 0.0), end_pose(arm, 0.0), knots)
     if YAW in arm.chain_names:
-        yaw = 0.0 if start_yaw is None else start_yaw
+        yaw = start_yaw if start_yaw is not None else (settings.yaw_guess_rad or 0.0)
         q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
     if arm.layout.planar:
         pitch = arm.chain_index("shoulder_pitch")
@@ -236,7 +241,7 @@ def _constraint_bounds(settings: PlanSettings) -> dict:
     return {"hand not behind head": (0.0, np.inf), "hand on bar": (-band, band)}
 
 
-def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
+def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> report.Plan:
     dt = settings.duration_s / settings.intervals
     nq, joints = arm.nq, arm.joint_names
     q, v = solution.x[:, :nq], solution.x[:, nq:]
@@ -252,7 +257,6 @@ def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
     if np.max(errors) > report.COLLOCATION_TOLERANCE:
         warnings.append(f"collocation error {np.max(errors):.2e} exceeds "
                         f"{report.COLLOCATION_TOLERANCE:.0e}")
-    notes = _bound_notes(arm, settings, q, start_yaw_free=YAW in arm.chain_names and resolve_start_yaw(arm, settings) is None)
     return report.Plan(
         subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
         settings=settings.to_dict(), joints=joints,
@@ -268,22 +272,22 @@ def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
         collocation_errors=errors, objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
                 "iterations": solution.iterations, "solve_s": solution.solve_s, **timings},
-        warnings=warnings, notes=notes)
+        warnings=warnings,
+        bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None))
 
 
-def _bound_notes(arm, settings, q, start_yaw_free: bool) -> list:
+def _bound_flags(arm, q, start_yaw_free: bool) -> list:
     """Free decisions that ended on a bound: often a degenerate local optimum."""
     q_low, q_high = arm.limits()[:2]
-    notes = []
+    flags = []
     if start_yaw_free:
         yaw = arm.chain_index(YAW)
         if min(abs(q[0, yaw] - q_low[yaw]), abs(q[0, yaw] - q_high[yaw])) < 1e-4:
-            notes.append(f"the start yaw sits on its bound ({math.degrees(q[0, yaw]):.0f} deg): "
-                         "the grip is at the edge of the allowed range, a likely degenerate "
-                         "local optimum")
+            flags.append(f"start yaw on its bound ({math.degrees(q[0, yaw]):.0f} deg): the "
+                         "grip is at the edge of the allowed range")
     interior = q[1:-1]
     for j, name in enumerate(arm.chain_names):
         at_bound = np.sum((interior[:, j] - q_low[j] < 1e-4) | (q_high[j] - interior[:, j] < 1e-4))
         if at_bound:
-            notes.append(f"{name} is at its range-of-motion bound at {at_bound} interior knots")
-    return notes
+            flags.append(f"{name} on its range-of-motion bound at {at_bound} interior knots")
+    return flags

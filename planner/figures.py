@@ -41,12 +41,15 @@ def bar_path_3d(plan):
     return fig
 
 
-def bar_path_projections(plan, others=()):
-    """Side, top and front projections; `others` are (label, plan) overlays."""
+def bar_path_projections(plan):
+    label = f"{plan.subject['name']} ({plan.path_shape}, {plan.path_deviation_cm:.1f} cm)"
+    return path_projections([(label, plan)], _title(plan))
+
+
+def path_projections(series, title: str):
+    """Side, top and front projections of several (label, plan) bar paths."""
     plt = _pyplot()
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.8))
-    series = [(f"{plan.subject['name']} ({plan.path_shape}, "
-               f"{plan.path_deviation_cm:.1f} cm)", plan)] + list(others)
     for ax, (name, i, j) in zip(axes, PROJECTIONS):
         for n, (label, p) in enumerate(series):
             path = 100 * p.hand_path_m
@@ -61,7 +64,43 @@ def bar_path_projections(plan, others=()):
         ax.grid(alpha=0.3)
     axes[0].legend(fontsize=8, loc="best")
     fig.suptitle(f"Bar path projections (dashed: straight start-end line, o: start, "
-                 f"+: shoulder) - {_title(plan)}")
+                 f"+: shoulder) - {title}")
+    fig.tight_layout()
+    return fig
+
+
+def torque_overlay(series, title: str):
+    """One panel per joint, one line per (label, plan): torque profiles of a sweep."""
+    plt = _pyplot()
+    joints = series[0][1].joints
+    fig, axes = plt.subplots(1, len(joints), figsize=(5 * len(joints), 4.2), squeeze=False)
+    for ax, joint in zip(axes[0], joints):
+        for n, (label, p) in enumerate(series):
+            j = p.joints.index(joint)
+            ax.plot(p.time_s, p.tau_Nm[:, j], color=f"C{n}", lw=1.8,
+                    label=f"{label}: {p.effort_Nms[joint]:.2f} N·m·s")
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_title(joint)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("torque (N·m)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(f"Joint torques (legend: effort) - {title}")
+    fig.tight_layout()
+    return fig
+
+
+def scatter_line(xs, ys, labels, xlabel: str, ylabel: str, title: str):
+    """A small trend plot (e.g. grip width against brachial index)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    ax.plot(xs, ys, "o-", lw=2)
+    for x, y, label in zip(xs, ys, labels):
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(4, 6), fontsize=8)
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
     fig.tight_layout()
     return fig
 

@@ -46,7 +46,7 @@ class Plan:
     skeleton_m: np.ndarray = None        # (N+1, points, 3): shoulder, elbow, ..., hand
     urdf_text: str = ""
     warnings: list = field(default_factory=list)   # make the plan fail
-    notes: list = field(default_factory=list)      # worth knowing, not a failure
+    bound_flags: list = field(default_factory=list)  # free decisions on a bound (not a failure)
 
     @property
     def max_collocation_error(self) -> float:
@@ -86,7 +86,7 @@ class Plan:
             "cost_terms": self.cost_terms,
             "solver": self.solver,
             "warnings": list(self.warnings),
-            "notes": list(self.notes),
+            "bound_flags": list(self.bound_flags),
         }
 
     def trajectory_header(self) -> list:

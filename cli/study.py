@@ -1,0 +1,80 @@
+"""plan-lift study: rerun the source study's tests and write study.json, report.md, figures."""
+from __future__ import annotations
+
+import json
+
+from .files import UserError, write_folder
+
+DEFAULT_OUT = "plan-lift-out/study"
+
+
+def build_parser():
+    from .main import _Parser, _positive_or_zero
+    parser = _Parser(prog="plan-lift study", description=(
+        "Rerun every test of the source study (A1.1-it1 ... B4.1, the two case studies) "
+        "and answer its research questions Q1-Q4."))
+    parser.add_argument("--only", metavar="IDS",
+                        help="comma-separated test ids or prefixes (prefix ends at '.', '/' or "
+                             "'-': B1 = B1.1-B1.6, A2.1 = its five members, case = both cases)")
+    parser.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
+                        help=f"output folder (default {DEFAULT_OUT})")
+    parser.add_argument("--starts", type=_positive_or_zero, default=0, metavar="K",
+                        help="further initial guesses for the free-grip tests (default 0)")
+    parser.add_argument("--force", action="store_true", help="replace an existing output folder")
+    parser.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    return parser
+
+
+def _row(result) -> str:
+    p = result.plan
+    yaw = "" if p.yaw_start_deg is None else f"{p.yaw_start_deg:6.1f} {p.yaw_end_deg:6.1f}"
+    best = ""
+    if result.starts:
+        best = f"  best of {len(result.starts) + 1}: {result.best.objective:.4f}"
+    flag = " at-bound" if p.bound_flags else ""
+    return (f"{result.test.id:<15} {p.model:<3} {_efforts(p):<22} {yaw:>13} "
+            f"{p.grip_width_pct:7.1f} {p.path_deviation_cm:6.2f} {p.path_shape:<9} "
+            f"{p.solver['iterations']:4d} {p.solver['solve_s']:6.2f} {p.status}{flag}{best}")
+
+
+def _efforts(p) -> str:
+    return " ".join(f"{v:.2f}" for v in p.effort_Nms.values())
+
+
+HEADER = (f"{'test':<15} {'mdl':<3} {'effort N·m·s':<22} {'yaw0/yawN deg':>13} {'grip %':>7} "
+          f"{'dev cm':>6} {'shape':<9} {'iter':>4} {'solve s':>6} status")
+
+
+def run(argv) -> int:
+    args = build_parser().parse_args(argv)
+    from planner import study
+    from planner.figures import png_bytes
+    from planner.study_report import study_figures, study_json, study_report
+
+    tests = study.study_tests()
+    selectors = [s.strip() for s in (args.only or "").split(",") if s.strip()]
+    try:
+        tests = study.select_tests(tests, selectors)
+    except KeyError as error:
+        raise UserError(f"--only: {error.args[0]}") from None
+    from pathlib import Path
+    if Path(args.out).exists() and not args.force:    # fail before the work, not after
+        raise UserError(f"{args.out}: output folder exists; use --force to replace it")
+    print(HEADER, flush=True)
+    results, total_s = study.run_study(tests, args.starts,
+                                       on_result=lambda r: print(_row(r), flush=True))
+    figures = {} if args.no_figures else {name: png_bytes(fig)
+                                          for name, fig in study_figures(results).items()}
+    files = {"study.json": (json.dumps(study_json(results, total_s, args.starts), indent=1)
+                            + "\n").encode(),
+             "report.md": study_report(results, total_s, list(figures)).encode()}
+    files.update({f"{name}.png": data for name, data in figures.items()})
+    write_folder(args.out, files, force=args.force)
+    failed = [r.test.id for r in results if r.plan.status != "solved"]
+    print(f"{len(results)} tests in {total_s:.1f} s; wrote {args.out}/ (study.json, report.md, "
+          f"{len(figures)} figures)")
+    if failed:
+        print(f"plan-lift study: {len(failed)} test(s) FAILED: {', '.join(failed)}")
+        return 1
+    return 0

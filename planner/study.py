@@ -1,0 +1,166 @@
+"""The source study's tests (formulation, "The study's tests") and running them.
+
+Each test is data: an id, the subject, the planner settings and the research
+questions it informs. `run_study` solves them in order, re-using the built NLP of
+each problem shape (sweeps only change NLP parameters), and, for the problems with
+a free start yaw, optionally tries further initial guesses.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field, replace
+
+from .bench import PlanSettings, plan
+from .subject import STUDY_UPPER_ARM_SD_M, Subject, study_subject
+
+SWEEP_SD = (-2, -1, 0, 1, 2)
+NARROW_YAW_RAD = 0.0
+
+
+@dataclass(frozen=True)
+class StudyTest:
+    id: str
+    group: str              # the study's test id ('A2.1' for its sweep members)
+    questions: tuple        # research questions it informs ('Q1', ...)
+    subject: Subject
+    settings: PlanSettings
+    grip: str               # how the study defined the grip ('100 %', '180 % (study)', 'free')
+    description: str
+    sweep_sd: int | None = None   # L1 = mean + sweep_sd * SD for sweep members
+
+    @property
+    def free_start_yaw(self) -> bool:
+        return self.settings.model == "B" and self.grip == "free"
+
+
+def study_wide_yaw(subject: Subject) -> float:
+    """The study's wide-grip start yaw: its approximation of the hand 40 % of the
+    biacromial width outside the shoulder (about 161 % with the real kinematics)."""
+    return math.asin(0.4 * subject.biacromial_m / (subject.upper_arm_m * math.cos(math.pi / 8)))
+
+
+def _sweep_subject(sd: int) -> Subject:
+    return study_subject(upper_arm_m=round(0.3012 + sd * STUDY_UPPER_ARM_SD_M, 10))
+
+
+def _sweep_id(group: str, sd: int) -> str:
+    return f"{group}/L1={sd:+d}sd"
+
+
+def _model_b_settings(weights, grip, subject, straight=False) -> PlanSettings:
+    """Model B settings for the study's grip definitions."""
+    if grip == "100 %":
+        settings = PlanSettings(model="B", start_yaw_rad=NARROW_YAW_RAD, weights=weights)
+    elif grip == "180 % (study)":
+        settings = PlanSettings(model="B", start_yaw_rad=study_wide_yaw(subject), weights=weights)
+    else:
+        settings = PlanSettings(model="B", weights=weights, straight_path=straight)
+    return settings
+
+
+def study_tests() -> list[StudyTest]:
+    avg = study_subject()
+    tests = [StudyTest("A1.1-it1", "A1.1-it1", ("Q1",), avg,
+                       PlanSettings(model="A3", weights=(1.0, 1.0, 1.0)), "100 %",
+                       "the study's first iteration: 2D with a wrist, equal weights")]
+    for test_id, weights, what in (("A1.1", (1.0, 1.0), "equal weights"),
+                                   ("A1.2", (10.0, 1.0), "protect the shoulder"),
+                                   ("A1.3", (1.0, 10.0), "protect the elbow")):
+        tests.append(StudyTest(test_id, test_id, ("Q1",), avg,
+                               PlanSettings(model="A", weights=weights), "100 %", what))
+    for sd in SWEEP_SD:
+        tests.append(StudyTest(_sweep_id("A2.1", sd), "A2.1", ("Q2",), _sweep_subject(sd),
+                               PlanSettings(model="A", weights=(1.0, 1.0)), "100 %",
+                               f"upper arm mean {sd:+d} SD", sd))
+    b1 = (("B1.1", (1.0, 1.0, 1.0), "100 %", "narrow grip, equal weights"),
+          ("B1.2", (5.0, 5.0, 1.0), "100 %", "narrow grip, protect the shoulder"),
+          # The study's text says (1, 1, 5); its published B1.3 results used (1, 1, 10).
+          ("B1.3", (1.0, 1.0, 10.0), "100 %", "narrow grip, protect the elbow (weight 10, "
+                                              "as the study's published results used)"),
+          ("B1.4", (1.0, 1.0, 1.0), "180 % (study)", "wide grip, equal weights"),
+          ("B1.5", (5.0, 5.0, 1.0), "180 % (study)", "wide grip, protect the shoulder"),
+          ("B1.6", (1.0, 1.0, 5.0), "180 % (study)", "wide grip, protect the elbow"))
+    for test_id, weights, grip, what in b1:
+        tests.append(StudyTest(test_id, test_id, ("Q1",), avg,
+                               _model_b_settings(weights, grip, avg), grip, what))
+    for group, grip in (("B2.1", "100 %"), ("B2.2", "180 % (study)")):
+        for sd in SWEEP_SD:
+            subject = _sweep_subject(sd)
+            tests.append(StudyTest(_sweep_id(group, sd), group, ("Q2",), subject,
+                                   _model_b_settings((1.0, 1.0, 1.0), grip, subject),
+                                   grip, f"{grip} grip, upper arm mean {sd:+d} SD", sd))
+    b3 = (("B3.1", (1.0, 1.0, 1.0), "free grip + straight path, equal weights"),
+          ("B3.2", (5.0, 1.0, 1.0), "free grip + straight path, protect the shoulder yaw "
+                                    "(the straight-path term already holds the pitch)"),
+          ("B3.3", (1.0, 1.0, 5.0), "free grip + straight path, protect the elbow"))
+    for test_id, weights, what in b3:
+        tests.append(StudyTest(test_id, test_id, ("Q3",), avg,
+                               _model_b_settings(weights, "free", avg, True),
+                               "free", what))
+    for sd in SWEEP_SD:
+        subject = _sweep_subject(sd)
+        tests.append(StudyTest(_sweep_id("B4.1", sd), "B4.1", ("Q4",), subject,
+                               _model_b_settings((1.0, 1.0, 1.0), "free", subject, True), "free",
+                               f"free grip + straight path, upper arm mean {sd:+d} SD", sd))
+    cases = (("case-shoulder", Subject("case-shoulder", 74.5, 0.31, 0.27, 0.47, shoulder="pain"),
+              (5.0, 5.0, 1.0), "case 1: shoulder discomfort"),
+             ("case-elbow", Subject("case-elbow", 62.7, 0.27, 0.22, 0.35, elbow="injury"),
+              (1.0, 1.0, 5.0), "case 2: past elbow injury"))
+    for test_id, subject, weights, what in cases:
+        tests.append(StudyTest(test_id, test_id, ("Q1", "Q3"), subject,
+                               PlanSettings(model="B", weights=weights), "free", what))
+    return tests
+
+
+def select_tests(tests, selectors) -> list[StudyTest]:
+    """Tests matching any selector: an exact id, or a prefix ending at a '.', '/' or '-'
+    boundary ('B1' -> B1.1-B1.6, 'A2.1' -> its members, 'case' -> both case studies)."""
+    if not selectors:
+        return list(tests)
+    ids = [t.id for t in tests]
+    chosen = set()
+    for selector in selectors:
+        if selector in ids:
+            chosen.add(selector)
+            continue
+        matches = {i for i in ids if i.startswith(selector) and i[len(selector):][:1] in "./-"
+                   and len(i) > len(selector)}
+        if not matches:
+            raise KeyError(f"no study test matches {selector!r}; test ids: {', '.join(ids)}")
+        chosen |= matches
+    return [t for t in tests if t.id in chosen]
+
+
+@dataclass
+class StudyResult:
+    test: StudyTest
+    plan: object                    # the study's initial guess: its result
+    starts: list = field(default_factory=list)   # (yaw guess rad, Plan) of further starts
+
+    @property
+    def best(self):
+        candidates = [self.plan] + [p for _, p in self.starts if p.status == "solved"]
+        return min(candidates, key=lambda p: p.objective)
+
+
+def start_yaw_guesses(k: int) -> list[float]:
+    """K yaw guesses spread evenly inside the yaw range (0, 90 deg)."""
+    return [math.radians(90.0 * (i + 1) / (k + 1)) for i in range(k)]
+
+
+def run_study(tests, starts: int = 0, on_result=None) -> tuple[list[StudyResult], float]:
+    """Solve every test (and, where the start yaw is free, `starts` further guesses);
+    `on_result(result)` is called as each test finishes. Returns (results, seconds)."""
+    begin = time.perf_counter()
+    results = []
+    for test in tests:
+        result = StudyResult(test, plan(test.subject, test.settings))
+        if test.free_start_yaw:
+            for guess in start_yaw_guesses(starts):
+                result.starts.append((guess, plan(test.subject,
+                                                  replace(test.settings, yaw_guess_rad=guess))))
+        results.append(result)
+        if on_result:
+            on_result(result)
+    return results, time.perf_counter() - begin
