@@ -156,8 +156,8 @@ def summary(plan, out_dir, n_figures: int) -> str:
     if plan.yaw_start_deg is not None:
         grip += f"; shoulder yaw {plan.yaw_start_deg:.1f} deg at start, {plan.yaw_end_deg:.1f} at end"
     lines.append(f"  grip width      {grip}")
-    lines.append(f"  bar path        {plan.path_shape}, {plan.path_deviation_cm:.2f} cm from the "
-                 "straight start-end line")
+    lines.append(f"  bar path        {plan.path_shape}, strays up to {plan.path_deviation_cm:.2f} cm "
+                 f"from the straight start-end line, towards the {plan.path_bows_towards}")
     for joint in plan.joints:
         lines.append(f"  {joint:<16}effort {plan.effort_Nms[joint]:6.3f} N·m·s, peak "
                      f"{plan.peak_torque_Nm[joint]:6.2f} N·m, weight {plan.weights[joint]:g}")

@@ -268,6 +268,7 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         yaw_end_deg=None if yaw is None else math.degrees(q[-1, yaw]),
         grip_width_cm=grip_cm, grip_width_pct=grip_pct,
         path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
+        path_bows_towards=report.path_bows_towards(hand),
         skeleton_m=arm.skeleton(q), urdf_text=arm.urdf_text,
         collocation_errors=errors, objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,

@@ -39,6 +39,7 @@ class Plan:
     grip_width_pct: float
     path_deviation_cm: float
     path_shape: str
+    path_bows_towards: str        # 'head' | 'feet': the side of the line the path strays to
     collocation_errors: np.ndarray   # (N,) max |defect| per interval
     objective: float
     cost_terms: dict
@@ -79,6 +80,7 @@ class Plan:
             "path_deviation_cm": self.path_deviation_cm,
             "path_shape": self.path_shape,
             "path_shape_threshold_cm": J_CURVE_THRESHOLD_CM,
+            "path_bows_towards": self.path_bows_towards,
             "max_collocation_error": self.max_collocation_error,
             "collocation_tolerance": COLLOCATION_TOLERANCE,
             "collocation_errors": _round(self.collocation_errors),
@@ -122,12 +124,10 @@ def grip_width(lateral_offset_m: float, biacromial_m: float) -> tuple[float, flo
     return 100.0 * width, 100.0 * width / biacromial_m
 
 
-def path_deviation(hand_path: np.ndarray) -> float:
-    """Largest horizontal distance (m) of the path from the straight start-end line.
-
-    Each hand point is compared with the point of the line at the same height, so a
-    path that first drifts towards the head and then rises (a J-curve) scores its drift.
-    """
+def _offsets_from_line(hand_path: np.ndarray) -> np.ndarray:
+    """Horizontal (x, y) offset of each hand point from the straight start-end line,
+    compared at equal height, so a path that first drifts towards the head and then
+    rises (a J-curve) shows its drift."""
     start, end = hand_path[0], hand_path[-1]
     rise = end[2] - start[2]
     if abs(rise) < 1e-9:
@@ -135,7 +135,20 @@ def path_deviation(hand_path: np.ndarray) -> float:
     else:
         s = np.clip((hand_path[:, 2] - start[2]) / rise, 0.0, 1.0)
     line = start + s[:, None] * (end - start)
-    return float(np.max(np.linalg.norm((hand_path - line)[:, :2], axis=1)))
+    return (hand_path - line)[:, :2]
+
+
+def path_deviation(hand_path: np.ndarray) -> float:
+    """Largest horizontal distance (m) of the path from the straight start-end line."""
+    return float(np.max(np.linalg.norm(_offsets_from_line(hand_path), axis=1)))
+
+
+def path_bows_towards(hand_path: np.ndarray) -> str:
+    """'head' if, where it strays most, the path is on the head side (-x) of the line
+    (the bar travels towards the shoulders before it rises), else 'feet'."""
+    offsets = _offsets_from_line(hand_path)
+    worst = np.argmax(np.linalg.norm(offsets, axis=1))
+    return "head" if offsets[worst, 0] < 0 else "feet"
 
 
 def path_shape(deviation_m: float) -> str:

@@ -24,6 +24,7 @@ def _plan_numbers(p) -> dict:
             "yaw_start_deg": p.yaw_start_deg, "yaw_end_deg": p.yaw_end_deg,
             "grip_width_cm": p.grip_width_cm, "grip_width_pct": p.grip_width_pct,
             "path_deviation_cm": p.path_deviation_cm, "path_shape": p.path_shape,
+            "path_bows_towards": p.path_bows_towards,
             "max_collocation_error": p.max_collocation_error, "objective": p.objective,
             "status": p.status,
             "solver": {k: p.solver[k] for k in ("status", "iterations", "solve_s")}}
@@ -128,7 +129,8 @@ def _table(results) -> list:
         flag = "; ".join(([f"FAILED: {w}" for w in p.warnings]) + list(p.bound_flags))
         lines.append(f"| {r.test.id} | {', '.join(f'{w:g}' for w in p.weights.values())} "
                      f"| {_efforts(p)} | {yaw} | {p.grip_width_pct:.1f} ({p.grip_width_cm:.1f}) "
-                     f"| {p.path_deviation_cm:.2f} | {p.path_shape} | {flag} |")
+                     f"| {p.path_deviation_cm:.2f} | {p.path_shape}, towards the "
+                     f"{p.path_bows_towards} | {flag} |")
     return lines
 
 
@@ -147,7 +149,10 @@ def _protection_answer(groups, ids, model_label) -> list:
     equal, shoulder, elbow = (r.plan for r in found)
     lines = [f"* {model_label}: protecting the shoulder the path deviation "
              f"{_change(equal.path_deviation_cm, shoulder.path_deviation_cm, 'cm')}; protecting "
-             f"the elbow it {_change(equal.path_deviation_cm, elbow.path_deviation_cm, 'cm')}."]
+             f"the elbow it {_change(equal.path_deviation_cm, elbow.path_deviation_cm, 'cm')}. "
+             f"The path strays towards the {equal.path_bows_towards} with equal weights, the "
+             f"{shoulder.path_bows_towards} with the shoulder protected and the "
+             f"{elbow.path_bows_towards} with the elbow protected."]
     shoulder_joint = "shoulder_pitch"
     lines.append(f"  Shoulder-pitch effort with the shoulder protected "
                  f"{_change(equal.effort_Nms[shoulder_joint], shoulder.effort_Nms[shoulder_joint], 'N·m·s')}; "

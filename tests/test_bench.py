@@ -172,7 +172,7 @@ def test_default_weights_follow_joint_condition():
 
 
 def test_path_deviation_and_shape():
-    from planner.plan import path_deviation, path_shape
+    from planner.plan import path_bows_towards, path_deviation, path_shape
     z = np.linspace(0, 0.3, 31)
     straight = np.column_stack([0.3 - z, np.zeros_like(z), z])
     assert path_deviation(straight) == pytest.approx(0.0, abs=1e-12)
@@ -180,3 +180,6 @@ def test_path_deviation_and_shape():
     bowed[:, 0] -= 0.05 * np.sin(np.pi * z / 0.3)
     assert path_deviation(bowed) == pytest.approx(0.05, rel=1e-3)
     assert path_shape(0.05) == "J-curve" and path_shape(0.005) == "straight"
+    assert path_bows_towards(bowed) == "head"
+    bowed[:, 0] += 0.1 * np.sin(np.pi * z / 0.3)
+    assert path_bows_towards(bowed) == "feet"
