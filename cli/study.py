@@ -9,7 +9,8 @@ DEFAULT_OUT = "plan-lift-out/study"
 
 
 def build_parser():
-    from .main import _Parser, _positive_or_zero
+    from .main import _Parser, _positive, _positive_or_zero
+    _positive_int = _positive(int)
     parser = _Parser(prog="plan-lift study", description=(
         "Rerun every test of the source study (A1.1-it1 ... B4.1, the two case studies) "
         "and answer its research questions Q1-Q4."))
@@ -20,6 +21,14 @@ def build_parser():
                         help=f"output folder (default {DEFAULT_OUT})")
     parser.add_argument("--starts", type=_positive_or_zero, default=0, metavar="K",
                         help="further initial guesses for the free-grip tests (default 0)")
+    parser.add_argument("--inertia", choices=("study", "anatomical"),
+                        help="override the study's segment inertias")
+    parser.add_argument("--hand-on-bar", choices=("soft", "exact"),
+                        help="override the study's soft +-1 cm hand-on-bar band")
+    parser.add_argument("--intervals", type=_positive_int, metavar="N",
+                        help="override N = 100 collocation intervals")
+    parser.add_argument("--scheme", choices=("hermite-simpson", "trapezoidal"),
+                        help="override the Hermite-Simpson transcription")
     parser.add_argument("--force", action="store_true", help="replace an existing output folder")
     parser.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
@@ -52,7 +61,9 @@ def run(argv) -> int:
     from planner.figures import png_bytes
     from planner.study_report import study_figures, study_json, study_report
 
-    tests = study.study_tests()
+    overrides = {name: getattr(args, name) for name in ("inertia", "hand_on_bar", "intervals",
+                                                        "scheme") if getattr(args, name)}
+    tests = study.study_tests(**overrides)
     selectors = [s.strip() for s in (args.only or "").split(",") if s.strip()]
     try:
         tests = study.select_tests(tests, selectors)

@@ -59,7 +59,16 @@ def _model_b_settings(weights, grip, subject, straight=False) -> PlanSettings:
     return settings
 
 
-def study_tests() -> list[StudyTest]:
+def study_tests(**overrides) -> list[StudyTest]:
+    """The study's tests with its settings; `overrides` (PlanSettings fields such as
+    inertia or hand_on_bar) replace them in every test."""
+    tests = _study_tests()
+    if overrides:
+        tests = [replace(t, settings=replace(t.settings, **overrides)) for t in tests]
+    return tests
+
+
+def _study_tests() -> list[StudyTest]:
     avg = study_subject()
     tests = [StudyTest("A1.1-it1", "A1.1-it1", ("Q1",), avg,
                        PlanSettings(model="A3", weights=(1.0, 1.0, 1.0)), "100 %",

@@ -132,3 +132,10 @@ def test_study_cli_errors(tmp_path, capsys):
     existing.mkdir()
     assert main(["study", "--only", "A1.1", "--out", str(existing)]) == EXIT_BAD_INPUT
     assert "--force" in capsys.readouterr().err
+
+
+def test_flags_override_the_study_settings():
+    tests = study.study_tests(inertia="anatomical", hand_on_bar="exact")
+    assert all(t.settings.inertia == "anatomical" and t.settings.hand_on_bar == "exact"
+               for t in tests)
+    assert tests[0].settings.model == "A3"          # everything else unchanged
