@@ -47,6 +47,7 @@ class PlanSettings:
     intervals: int = 100
     duration_s: float = 2.0
     scheme: str = "hermite-simpson"
+    dynamics_form: str = "implicit"  # or 'explicit' (forward dynamics, as the study did)
     # Start value of the yaw in the initial guess when the start yaw is free (the
     # study's guess is 0); other values give the further starts of a multi-start.
     yaw_guess_rad: float | None = None
@@ -67,9 +68,10 @@ def default_weights(subject, arm: ArmModel) -> tuple:
 class BenchProblem:
     """Flat-bench terms on a collocation problem; numbers come in at solve time."""
 
-    def __init__(self, dynamics, planar: bool, intervals: int, scheme: str):
+    def __init__(self, dynamics, planar: bool, intervals: int, scheme: str,
+                 form: str = "implicit"):
         self.planar = planar
-        ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme)
+        ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme, form)
         n, N = ocp.nq, ocp.N
         weights = ocp.parameter("torque_weights", n)
         smooth = ocp.parameter("smoothness_weight", 1)
@@ -101,8 +103,9 @@ class BenchProblem:
 
 
 @functools.lru_cache(maxsize=16)
-def bench_problem(topology, planar: bool, intervals: int, scheme: str) -> BenchProblem:
-    return BenchProblem(dynamics_for(topology), planar, intervals, scheme)
+def bench_problem(topology, planar: bool, intervals: int, scheme: str,
+                  form: str = "implicit") -> BenchProblem:
+    return BenchProblem(dynamics_for(topology), planar, intervals, scheme, form)
 
 
 # --- one plan -----------------------------------------------------------------------
@@ -114,7 +117,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     _check_settings(settings, arm)
     t0 = time.perf_counter()
     problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
-                            settings.scheme)
+                            settings.scheme, settings.dynamics_form)
     nlp_build_s = time.perf_counter() - t0
     weights = settings.weights or default_weights(subject, arm)
     start_yaw = resolve_start_yaw(arm, settings)

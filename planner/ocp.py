@@ -1,6 +1,16 @@
 """A generic optimal-control problem on a Pinocchio model, transcribed by collocation.
 
-Decision variables: the state x_k = (q_k, v_k) and torque u_k at the N+1 knots.
+Decision variables: the state x_k = (q_k, v_k) and torque u_k at the N+1 knots, and,
+in the implicit form, the joint accelerations at the knots and interval midpoints.
+
+Two forms of the same discretisation (so the same optimum):
+* explicit: the rates come from forward dynamics (ABA) of (q, v, u) at knots and
+  midpoints, as the study's scripts did;
+* implicit (default): accelerations are variables, the collocation defects become
+  linear, and inverse dynamics (RNEA) ties them to the torques. RNEA is much cheaper to
+  differentiate than ABA, so the exact Hessian IPOPT needs is far cheaper to build and
+  evaluate.
+
 Everything that changes between runs is an NLP parameter (the model's numbers,
 weights, time step, references) or a bound (boundary states, limits, constraint
 ranges), so one built solver serves every subject and setting of a problem shape.
@@ -24,12 +34,16 @@ IPOPT_OPTIONS = {"ipopt.tol": 1e-6, "ipopt.max_iter": 3000, "ipopt.print_level":
                  "ipopt.hessian_approximation": "exact"}
 
 
+DYNAMICS_FORMS = ("implicit", "explicit")
+
+
 @dataclass
 class ConstraintBlock:
     name: str
     knots: list            # knot index of each row group
     expr: ca.SX            # stacked rows, `width` per knot
     width: int
+    equality: bool = False     # always = 0 (the dynamics); others get bounds at solve time
 
 
 @dataclass
@@ -47,10 +61,14 @@ class OcpSolution:
 
 class OptimalControlProblem:
     def __init__(self, dynamics: SymbolicDynamics, intervals: int, scheme: str = "hermite-simpson",
-                 symbolic: str = "SX"):
+                 form: str = "implicit", symbolic: str = "SX"):
         self._sym = {"SX": ca.SX.sym, "MX": ca.MX.sym}[symbolic]
         if intervals < 2:
             raise ValueError(f"need at least 2 intervals, got {intervals}")
+        if form not in DYNAMICS_FORMS:
+            raise ValueError(f"unknown dynamics form {form!r}; choose one of "
+                             f"{', '.join(DYNAMICS_FORMS)}")
+        self.form = form
         self.dynamics = dynamics
         self.transcription = transcription(scheme)
         self.N = intervals
@@ -61,6 +79,12 @@ class OptimalControlProblem:
         self._constraints: list[ConstraintBlock] = []
         self.X = self._sym("x", self.nx, self.N + 1)
         self.U = self._sym("u", self.nq, self.N + 1)
+        # Implicit form: accelerations at the knots, then at the midpoints of intervals
+        # 0..N-1 (the last column of the midpoint block is unused and fixed at 0).
+        self.n_extra = 0
+        if form == "implicit":
+            self.n_extra = self.nq * (2 if self.transcription.uses_midpoint else 1)
+        self.E = self._sym("a", self.n_extra, self.N + 1)
         self.model = self.parameter("model", dynamics.topology.n_parameters)
         self.dt = self.parameter("dt", 1)
         self._hand_cache: dict[int, ca.SX] = {}
@@ -99,12 +123,13 @@ class OptimalControlProblem:
     def add_cost(self, name: str, expr) -> None:
         self._costs[name] = expr
 
-    def add_constraint(self, name: str, per_knot: dict) -> None:
-        """A path constraint: knot index -> expression; its bounds are given at solve time."""
+    def add_constraint(self, name: str, per_knot: dict, equality: bool = False) -> None:
+        """A path constraint: knot index -> expression; unless it is an equality, its
+        bounds are given at solve time."""
         knots = sorted(per_knot)
         exprs = [ca.vec(per_knot[k]) for k in knots]
         self._constraints.append(ConstraintBlock(name, knots, ca.vertcat(*exprs),
-                                                 int(exprs[0].numel())))
+                                                 int(exprs[0].numel()), equality))
 
     def integrate_control_cost(self, running) -> ca.SX:
         """Quadrature over all intervals of running(u), with the transcription's own rule
@@ -117,12 +142,41 @@ class OptimalControlProblem:
         return total
 
     def _add_dynamics_defects(self):
+        if self.form == "explicit":
+            self._add_explicit_defects()
+        else:
+            self._add_implicit_defects()
+
+    def _add_explicit_defects(self):
         f = [self.state_derivative(self.X[:, k], self.U[:, k]) for k in range(self.N + 1)]
         defects = {k: self.transcription.defect(self.state_derivative, self.X[:, k],
                                                 self.X[:, k + 1], self.U[:, k], self.U[:, k + 1],
                                                 self.dt, f[k], f[k + 1])
                    for k in range(self.N)}
-        self.add_constraint("dynamics", defects)
+        self.add_constraint("dynamics", defects, equality=True)
+
+    def _add_implicit_defects(self):
+        tr, n, N = self.transcription, self.nq, self.N
+        a = self.E[:n, :]
+        rates = [ca.vertcat(self.v(k), a[:, k]) for k in range(N + 1)]
+        residual = lambda q, v, acc, u: self.dynamics.inverse_dynamics(q, v, acc, self.model) - u
+        self.add_constraint("inverse dynamics at knots",
+                            {k: residual(self.q(k), self.v(k), a[:, k], self.u(k))
+                             for k in range(N + 1)}, equality=True)
+        defects, midpoint_residuals = {}, {}
+        for k in range(N):
+            x0, x1 = self.X[:, k], self.X[:, k + 1]
+            fm = None
+            if tr.uses_midpoint:
+                xm = tr.midpoint_state(x0, x1, rates[k], rates[k + 1], self.dt)
+                am = self.E[n:, k]
+                fm = ca.vertcat(xm[n:], am)
+                midpoint_residuals[k] = residual(xm[:n], xm[n:], am,
+                                                 tr.midpoint_control(self.u(k), self.u(k + 1)))
+            defects[k] = tr.defect_from_rates(x0, x1, rates[k], fm, rates[k + 1], self.dt)
+        if midpoint_residuals:
+            self.add_constraint("inverse dynamics at midpoints", midpoint_residuals, equality=True)
+        self.add_constraint("dynamics", defects, equality=True)
 
     # --- build and solve ---------------------------------------------------------------
     def build(self):
@@ -136,14 +190,15 @@ class OptimalControlProblem:
         start = time.perf_counter()
         names = list(self._parameters)
         sizes = [self._parameters[n].numel() for n in names]
-        terms = ca.Function("terms", [self.X, self.U, *self._parameters.values()],
+        terms = ca.Function("terms", [self.X, self.U, self.E, *self._parameters.values()],
                             [ca.vertcat(*[b.expr for b in self._constraints]),
                              *self._costs.values()])
-        w = self._sym("w", (self.nx + self.nq) * (self.N + 1))
+        w = self._sym("w", self._block * (self.N + 1))
         p = self._sym("p", sum(sizes))
-        knots = ca.reshape(w, self.nx + self.nq, self.N + 1)
+        knots = ca.reshape(w, self._block, self.N + 1)
         split = ca.vertsplit(p, list(np.cumsum([0] + sizes)))
-        g, *costs = terms(knots[:self.nx, :], knots[self.nx:, :], *split)
+        nxu = self.nx + self.nq
+        g, *costs = terms(knots[:self.nx, :], knots[self.nx:nxu, :], knots[nxu:, :], *split)
         self._solver = ca.nlpsol("plan", "ipopt", {"x": w, "p": p, "f": sum(costs), "g": g},
                                  IPOPT_OPTIONS)
         self._cost_function = ca.Function("cost_terms", [w, p], costs)
@@ -153,19 +208,28 @@ class OptimalControlProblem:
     def constraint_names(self):
         return [block.name for block in self._constraints]
 
+    @property
+    def _block(self) -> int:
+        return self.nx + self.nq + self.n_extra
+
     def solve(self, parameters: dict, state_bounds, control_bounds, guess_x, guess_u,
               constraint_bounds: dict) -> OcpSolution:
         """Bounds are (low, high) arrays shaped like the variables: (N+1, nx), (N+1, nu).
 
         constraint_bounds: name -> (low, high), scalars or arrays broadcast to the block.
-        The dynamics defects are always equalities.
+        The dynamics are always equalities. In the implicit form the accelerations are
+        guessed from the state and torque guess by forward dynamics, so both forms start
+        from the same trajectory.
         """
         if self._solver is None:
             self.build()
         p = self._pack_parameters(parameters)
-        lbx = self._pack_knots(state_bounds[0], control_bounds[0])
-        ubx = self._pack_knots(state_bounds[1], control_bounds[1])
-        x0 = np.clip(self._pack_knots(guess_x, guess_u), lbx, ubx)
+        extra_low, extra_high = self._extra_bounds()
+        lbx = self._pack_knots(state_bounds[0], control_bounds[0], extra_low)
+        ubx = self._pack_knots(state_bounds[1], control_bounds[1], extra_high)
+        guess_e = self._extra_guess(np.asarray(guess_x, float), np.asarray(guess_u, float),
+                                    parameters)
+        x0 = np.clip(self._pack_knots(guess_x, guess_u, guess_e), lbx, ubx)
         lbg, ubg = self._pack_constraint_bounds(constraint_bounds)
         start = time.perf_counter()
         result = self._solver(x0=x0, p=p, lbx=lbx, ubx=ubx, lbg=lbg, ubg=ubg)
@@ -179,6 +243,31 @@ class OptimalControlProblem:
                            stats["return_status"], bool(stats["success"]),
                            int(stats["iter_count"]), solve_s)
 
+    def _extra_bounds(self):
+        low = np.full((self.N + 1, self.n_extra), -np.inf)
+        high = np.full((self.N + 1, self.n_extra), np.inf)
+        if self.n_extra > self.nq:            # the unused last midpoint column
+            low[-1, self.nq:] = high[-1, self.nq:] = 0.0
+        return low, high
+
+    def _extra_guess(self, x, u, parameters):
+        """Accelerations consistent with the (x, u) guess, at knots and midpoints."""
+        if not self.n_extra:
+            return np.zeros((self.N + 1, 0))
+        model = np.asarray(parameters["model"], float)
+        dt = float(np.asarray(parameters["dt"]).ravel()[0])
+        n, tr = self.nq, self.transcription
+        fd = lambda xs, us: np.array(self.dynamics.forward_dynamics.map(len(xs))(
+            xs[:, :n].T, xs[:, n:].T, us.T, model)).T
+        a = fd(x, u)
+        guess = np.zeros((self.N + 1, self.n_extra))
+        guess[:, :n] = a
+        if tr.uses_midpoint:
+            f = np.hstack([x[:, n:], a])
+            xm = tr.midpoint_state(x[:-1], x[1:], f[:-1], f[1:], dt)
+            guess[:-1, n:] = fd(xm, tr.midpoint_control(u[:-1], u[1:]))
+        return guess
+
     def _pack_parameters(self, values: dict) -> np.ndarray:
         missing = set(self._parameters) - set(values)
         if missing:
@@ -191,18 +280,19 @@ class OptimalControlProblem:
             parts.append(value)
         return np.concatenate(parts)
 
-    def _pack_knots(self, x, u) -> np.ndarray:
-        return np.hstack([np.asarray(x, float), np.asarray(u, float)]).ravel()
+    def _pack_knots(self, x, u, e) -> np.ndarray:
+        return np.hstack([np.asarray(x, float), np.asarray(u, float),
+                          np.asarray(e, float)]).ravel()
 
     def _unpack_knots(self, w):
-        rows = w.reshape(self.N + 1, self.nx + self.nq)
-        return rows[:, :self.nx].copy(), rows[:, self.nx:].copy()
+        rows = w.reshape(self.N + 1, self._block)
+        return rows[:, :self.nx].copy(), rows[:, self.nx:self.nx + self.nq].copy()
 
     def _pack_constraint_bounds(self, bounds: dict):
         lbg, ubg = [], []
         for block in self._constraints:
             size = len(block.knots) * block.width
-            low, high = (0.0, 0.0) if block.name == "dynamics" else bounds[block.name]
+            low, high = (0.0, 0.0) if block.equality else bounds[block.name]
             lbg.append(np.broadcast_to(np.asarray(low, float), size))
             ubg.append(np.broadcast_to(np.asarray(high, float), size))
         return np.concatenate(lbg), np.concatenate(ubg)

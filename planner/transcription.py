@@ -9,11 +9,23 @@ from __future__ import annotations
 
 
 class Transcription:
+    """Explicit use: `defect(f, ...)` calls f(x, u) (forward dynamics). Implicit use: the
+    NLP carries the state rates at knots (and midpoints) as variables and imposes the
+    dynamics by inverse dynamics; `defect_from_rates` is then linear in the variables."""
     name: str
     order: int
+    uses_midpoint: bool
 
     def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
         """x1 - (x0 + integral of f): f(x, u) -> x'; f0, f1 may be given to reuse knots."""
+        f0 = f(x0, u0) if f0 is None else f0
+        f1 = f(x1, u1) if f1 is None else f1
+        fm = None
+        if self.uses_midpoint:
+            fm = f(self.midpoint_state(x0, x1, f0, f1, dt), self.midpoint_control(u0, u1))
+        return self.defect_from_rates(x0, x1, f0, fm, f1, dt)
+
+    def defect_from_rates(self, x0, x1, f0, fm, f1, dt):
         raise NotImplementedError
 
     def integrate(self, l0, l1, lm, dt):
@@ -33,10 +45,7 @@ class HermiteSimpson(Transcription):
     def midpoint_state(self, x0, x1, f0, f1, dt):
         return 0.5 * (x0 + x1) + dt / 8.0 * (f0 - f1)
 
-    def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
-        f0 = f(x0, u0) if f0 is None else f0
-        f1 = f(x1, u1) if f1 is None else f1
-        fm = f(self.midpoint_state(x0, x1, f0, f1, dt), self.midpoint_control(u0, u1))
+    def defect_from_rates(self, x0, x1, f0, fm, f1, dt):
         return x1 - x0 - dt / 6.0 * (f0 + 4.0 * fm + f1)
 
     def integrate(self, l0, l1, lm, dt):
@@ -49,9 +58,7 @@ class Trapezoidal(Transcription):
     order = 2
     uses_midpoint = False
 
-    def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
-        f0 = f(x0, u0) if f0 is None else f0
-        f1 = f(x1, u1) if f1 is None else f1
+    def defect_from_rates(self, x0, x1, f0, fm, f1, dt):
         return x1 - x0 - dt / 2.0 * (f0 + f1)
 
     def integrate(self, l0, l1, lm, dt):

@@ -96,6 +96,22 @@ def test_model_b_with_yaw_held_at_zero_equals_model_a(average):
     assert b.effort_Nms["elbow"] == pytest.approx(a.effort_Nms["elbow"], abs=1e-4)
 
 
+@pytest.mark.parametrize("settings", [PlanSettings(model="A"), PlanSettings(model="B"),
+                                      PlanSettings(model="B", scheme="trapezoidal",
+                                                   start_yaw_rad=0.3)],
+                         ids=["A", "B-free-yaw", "B-trapezoidal"])
+def test_implicit_and_explicit_dynamics_give_the_same_optimum(average, settings):
+    """Inverse dynamics with accelerations as variables is the same discretisation as
+    forward dynamics inside the defects, so both must land on the same plan."""
+    from dataclasses import replace
+    implicit = plan(average, replace(settings, dynamics_form="implicit"))
+    explicit = plan(average, replace(settings, dynamics_form="explicit"))
+    assert implicit.status == explicit.status == "solved"
+    assert implicit.objective == pytest.approx(explicit.objective, rel=1e-7)
+    assert np.max(np.abs(implicit.q_rad - explicit.q_rad)) < 1e-5
+    assert np.max(np.abs(implicit.tau_Nm - explicit.tau_Nm)) < 1e-4
+
+
 def test_trapezoidal_cross_checks_hermite_simpson(average, a11):
     trap = plan(average, PlanSettings(model="A", scheme="trapezoidal"))
     assert trap.status == "solved"
