@@ -18,27 +18,69 @@ class UserError(Exception):
     """Bad input or usage: printed without a traceback, exit code 2."""
 
 
+MAX_SUBJECT_BYTES = 64 * 1024     # a subject is a dozen lines; more is not a subject file
+
+
 def read_subject(path: str | os.PathLike) -> Subject:
     path = Path(path)
+    text = _read_text(path, "a subject YAML file", MAX_SUBJECT_BYTES)
+    try:
+        return Subject.from_mapping(load_yaml(text, path), source=str(path))
+    except SubjectError as error:
+        raise UserError(str(error)) from None
+
+
+def _read_text(path: Path, what: str, max_bytes: int) -> str:
     if not path.exists():
         raise UserError(f"{path}: no such file")
     if path.is_dir():
-        raise UserError(f"{path}: is a directory, expected a subject YAML file")
+        raise UserError(f"{path}: is a directory, expected {what}")
     try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as error:
-        raise UserError(f"{path}: cannot read: {error}") from None
+        size = path.stat().st_size
+        if size > max_bytes:
+            raise UserError(f"{path}: {size} bytes is too large for {what} "
+                            f"(at most {max_bytes})")
+        data = path.read_bytes()
+    except OSError as error:
+        raise UserError(f"{path}: cannot read: {error.strerror or error}") from None
+    if b"\0" in data:
+        raise UserError(f"{path}: is a binary file, expected {what}")
     try:
-        data = yaml.safe_load(text)
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise UserError(f"{path}: is not UTF-8 text (byte {error.start}), expected "
+                        f"{what}") from None
+
+
+def load_yaml(text: str, path) -> object:
+    """yaml.safe_load (never constructs objects), with duplicate keys refused and
+    errors given with their line and column."""
+    try:
+        _refuse_duplicate_keys(yaml.compose(text, Loader=yaml.SafeLoader), path)
+        return yaml.safe_load(text)
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(error, "problem", None) or str(error)
         raise UserError(f"{path}: invalid YAML{where}: {problem}") from None
-    try:
-        return Subject.from_mapping(data, source=str(path))
-    except SubjectError as error:
-        raise UserError(str(error)) from None
+    except RecursionError:
+        raise UserError(f"{path}: invalid YAML: nested too deeply") from None
+
+
+def _refuse_duplicate_keys(node, path) -> None:
+    if isinstance(node, yaml.MappingNode):
+        seen = set()
+        for key, value in node.value:
+            if isinstance(key, yaml.ScalarNode):
+                if key.value in seen:
+                    mark = key.start_mark
+                    raise UserError(f"{path}: field '{key.value}' is given twice (line "
+                                    f"{mark.line + 1}, column {mark.column + 1})")
+                seen.add(key.value)
+            _refuse_duplicate_keys(value, path)
+    elif isinstance(node, yaml.SequenceNode):
+        for item in node.value:
+            _refuse_duplicate_keys(item, path)
 
 
 def plan_files(plan, figures: dict) -> dict:

@@ -107,6 +107,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="duration of the concentric phase in seconds; default 2")
     parser.add_argument("--scheme", choices=("hermite-simpson", "trapezoidal"),
                         default="hermite-simpson", help="collocation scheme")
+    parser.add_argument("--max-iterations", type=_positive(int), default=3000, metavar="K",
+                        help="IPOPT iteration limit (default 3000, the study's)")
     parser.add_argument("--out", metavar="DIR",
                         help=f"output folder; default {DEFAULT_OUT}/<subject name>/")
     parser.add_argument("--force", action="store_true", help="replace an existing output folder")
@@ -121,7 +123,8 @@ def settings_from_args(args):
     from planner.bench import PlanSettings
     return PlanSettings(model=args.model, grip=args.grip, straight_path=args.straight_path,
                         hand_on_bar=args.hand_on_bar, inertia=args.inertia, weights=args.weights,
-                        intervals=args.intervals, duration_s=args.duration, scheme=args.scheme)
+                        intervals=args.intervals, duration_s=args.duration, scheme=args.scheme,
+                        max_iterations=args.max_iterations)
 
 
 def run_plan(argv) -> int:
@@ -135,6 +138,8 @@ def run_plan(argv) -> int:
         result = make_plan(subject, settings_from_args(args))
     except PlanningError as error:
         raise UserError(f"{args.subject}: {error}") from None
+    if result.status != "solved":
+        return _report_failure(result, out_dir, args)
     figures = {} if args.no_figures else {
         name: png_bytes(fig) for name, fig in plan_figures(result).items()}
     written = write_folder(out_dir, plan_files(result, figures), force=args.force)
@@ -142,10 +147,24 @@ def run_plan(argv) -> int:
         print(json.dumps(result.to_dict(), indent=1))
     else:
         print(summary(result, written, len(figures)))
-    if result.status != "solved":
-        print("plan-lift: the plan FAILED: " + "; ".join(result.warnings), file=sys.stderr)
-        return EXIT_SOLVER_FAILED
     return EXIT_OK
+
+
+def _report_failure(result, out_dir, args) -> int:
+    """A failed plan is written only as plan.json marked failed: no trajectory or
+    figures that could be read as a plan."""
+    from planner.plan import describe_violation
+    write_folder(out_dir, {"plan.json": plan_files(result, {})["plan.json"]}, force=args.force)
+    lines = [f"plan-lift: no valid plan for {result.subject['name']}: "
+             + "; ".join(result.warnings)]
+    if result.violations:
+        lines.append("  most violated: " + "; ".join(describe_violation(*v)
+                                                     for v in result.violations[:3]))
+    lines.append(f"  wrote {out_dir}/plan.json marked \"status\": \"failed\"")
+    print("\n".join(lines), file=sys.stderr)
+    if args.json:
+        print(json.dumps(result.to_dict(), indent=1))
+    return EXIT_SOLVER_FAILED
 
 
 def summary(plan, out_dir, n_figures: int) -> str:
@@ -198,6 +217,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("plan-lift: interrupted; no output was written", file=sys.stderr)
         return 130
+    except Exception as error:          # a bug: say so plainly, traceback only on request
+        if debug:
+            raise
+        print(f"plan-lift: internal error: {type(error).__name__}: {error} "
+              "(rerun with --debug for the traceback)", file=sys.stderr)
+        return EXIT_SOLVER_FAILED
 
 
 def entry() -> None:

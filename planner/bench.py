@@ -29,6 +29,8 @@ BAR_TOLERANCE_M = 0.01       # the study's soft hand-on-bar band
 PROTECTED_WEIGHT = {"planar": 10.0, "spatial": 5.0}
 PART_JOINTS = {"shoulder": ("shoulder_yaw", "shoulder_pitch"), "elbow": ("elbow",)}
 HAND_ON_BAR = ("soft", "exact")
+MIN_INTERVALS, MAX_INTERVALS = 2, 2000
+MAX_DURATION_S = 60.0
 
 
 class PlanningError(ValueError):
@@ -48,6 +50,7 @@ class PlanSettings:
     duration_s: float = 2.0
     scheme: str = "hermite-simpson"
     dynamics_form: str = "implicit"  # or 'explicit' (forward dynamics, as the study did)
+    max_iterations: int = 3000       # IPOPT's limit (the study's)
     # Start value of the yaw in the initial guess when the start yaw is free (the
     # study's guess is 0); other values give the further starts of a multi-start.
     yaw_guess_rad: float | None = None
@@ -69,9 +72,10 @@ class BenchProblem:
     """Flat-bench terms on a collocation problem; numbers come in at solve time."""
 
     def __init__(self, dynamics, planar: bool, intervals: int, scheme: str,
-                 form: str = "implicit"):
+                 form: str = "implicit", max_iterations: int = 3000):
         self.planar = planar
-        ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme, form)
+        ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme, form,
+                                               max_iterations=max_iterations)
         n, N = ocp.nq, ocp.N
         weights = ocp.parameter("torque_weights", n)
         smooth = ocp.parameter("smoothness_weight", 1)
@@ -95,17 +99,18 @@ class BenchProblem:
             deviation += ca.sumsqr(ocp.hand(k)[[0, 2]] - ref[[0, 2]])
         ocp.add_cost("straight_path", straight * deviation)
 
-        ocp.add_constraint("hand not behind head", {k: ocp.hand(k)[0] for k in range(N + 1)})
+        ocp.add_constraint("hand not behind head", {k: ocp.hand(k)[0] for k in range(N + 1)},
+                           unit="m")
         if not planar:
             ocp.add_constraint("hand on bar", {k: ocp.hand(k)[1] - ocp.hand(0)[1]
-                                               for k in range(1, N + 1)})
+                                               for k in range(1, N + 1)}, unit="m")
         ocp.build()
 
 
 @functools.lru_cache(maxsize=16)
 def bench_problem(topology, planar: bool, intervals: int, scheme: str,
-                  form: str = "implicit") -> BenchProblem:
-    return BenchProblem(dynamics_for(topology), planar, intervals, scheme, form)
+                  form: str = "implicit", max_iterations: int = 3000) -> BenchProblem:
+    return BenchProblem(dynamics_for(topology), planar, intervals, scheme, form, max_iterations)
 
 
 # --- one plan -----------------------------------------------------------------------
@@ -117,7 +122,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     _check_settings(settings, arm)
     t0 = time.perf_counter()
     problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
-                            settings.scheme, settings.dynamics_form)
+                            settings.scheme, settings.dynamics_form, settings.max_iterations)
     nlp_build_s = time.perf_counter() - t0
     weights = settings.weights or default_weights(subject, arm)
     start_yaw = resolve_start_yaw(arm, settings)
@@ -131,12 +136,37 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     return _to_plan(arm, settings, weights, solution, problem, timings, start_yaw)
 
 
+def start_yaw_guesses(k: int) -> list[float]:
+    """K yaw guesses spread evenly inside the yaw range (0, 90 deg), for multi-start."""
+    return [math.radians(90.0 * (i + 1) / (k + 1)) for i in range(k)]
+
+
+def plan_until_solved(subject, settings: PlanSettings = PlanSettings(),
+                      extra_starts: int = 4) -> report.Plan:
+    """The study's initial guess first; if that plan fails, further yaw guesses until
+    one is solved. Returns the first solved plan, or the last failed one."""
+    result = plan(subject, settings)
+    free_yaw = settings.model == "B" and settings.grip == "free" and settings.start_yaw_rad is None
+    if result.status == "solved" or not free_yaw:
+        return result
+    for guess in start_yaw_guesses(extra_starts):
+        result = plan(subject, replace(settings, yaw_guess_rad=guess))
+        if result.status == "solved":
+            break
+    return result
+
+
 def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
     if settings.hand_on_bar not in HAND_ON_BAR:
         raise PlanningError(f"hand_on_bar must be one of {', '.join(HAND_ON_BAR)}, "
                             f"got {settings.hand_on_bar!r}")
-    if not settings.duration_s > 0:
-        raise PlanningError(f"duration must be positive, got {settings.duration_s} s")
+    if not MIN_INTERVALS <= settings.intervals <= MAX_INTERVALS:
+        raise PlanningError(f"intervals must be {MIN_INTERVALS}-{MAX_INTERVALS}, "
+                            f"got {settings.intervals}")
+    if not (math.isfinite(settings.duration_s) and 0 < settings.duration_s <= MAX_DURATION_S):
+        raise PlanningError(f"duration must be more than 0 and at most {MAX_DURATION_S:g} s, "
+                            f"got {settings.duration_s} s")
+    _check_reachable_in_time(settings, arm)
     if settings.weights is not None:
         if len(settings.weights) != arm.nq:
             raise PlanningError(f"Model {arm.model_name} needs {arm.nq} weights "
@@ -148,11 +178,30 @@ def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
                             "width (100 %); use Model B to set a grip")
 
 
+def _check_reachable_in_time(settings: PlanSettings, arm: ArmModel) -> None:
+    """A joint whose fixed travel exceeds its velocity limit times the duration cannot
+    make the lift at all: say so before asking the solver."""
+    v_max = arm.limits()[2]
+    for name in arm.chain_names:
+        if name in START_POSE_RAD and name in END_POSE_RAD:
+            travel = abs(END_POSE_RAD[name] - START_POSE_RAD[name])
+            fastest = travel / v_max[arm.chain_index(name)]
+            if fastest >= settings.duration_s:
+                raise PlanningError(
+                    f"{name} must turn {math.degrees(travel):.1f} deg; at its velocity limit "
+                    f"({v_max[arm.chain_index(name)]:g} rad/s) that takes at least {fastest:.2f} s, "
+                    f"so a {settings.duration_s:g} s lift is impossible")
+
+
 def resolve_start_yaw(arm: ArmModel, settings: PlanSettings):
     """The fixed start yaw (rad), or None when it is a decision of the plan."""
     if arm.layout.planar:
         return None
     if settings.start_yaw_rad is not None:
+        low, high = (limit[arm.chain_index(YAW)] for limit in arm.limits()[:2])
+        if not low <= settings.start_yaw_rad <= high:
+            raise PlanningError(f"start yaw {math.degrees(settings.start_yaw_rad):.1f} deg is "
+                                f"outside its range {math.degrees(low):g}-{math.degrees(high):g} deg")
         return float(settings.start_yaw_rad)
     if settings.grip == "free":
         return None
@@ -253,13 +302,10 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
     deviation = report.path_deviation(hand)
     yaw = arm.chain_index(YAW) if YAW in arm.chain_names else None
     errors = report.collocation_errors(arm, problem.ocp.transcription, solution.x, solution.u, dt)
+    gaps = report.resimulation_errors(arm, solution.x, solution.u, dt)
     tau = arm.to_study(solution.u)
-    warnings = []
-    if not solution.success:
-        warnings.append(f"IPOPT did not converge: {solution.status}")
-    if np.max(errors) > report.COLLOCATION_TOLERANCE:
-        warnings.append(f"collocation error {np.max(errors):.2e} exceeds "
-                        f"{report.COLLOCATION_TOLERANCE:.0e}")
+    gap_tolerance = problem.ocp.transcription.resimulation_tolerance
+    warnings = _plan_warnings(solution, errors, gaps, gap_tolerance)
     return report.Plan(
         subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
         settings=settings.to_dict(), joints=joints,
@@ -273,11 +319,26 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
         path_bows_towards=report.path_bows_towards(hand),
         skeleton_m=arm.skeleton(q), urdf_text=arm.urdf_text,
-        collocation_errors=errors, objective=solution.objective, cost_terms=solution.cost_terms,
+        collocation_errors=errors, resimulation_errors=gaps, resimulation_tolerance=gap_tolerance,
+        violations=problem.ocp.violations(solution, dt), objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
                 "iterations": solution.iterations, "solve_s": solution.solve_s, **timings},
         warnings=warnings,
         bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None))
+
+
+def _plan_warnings(solution, collocation_errors, resimulation_gaps, gap_tolerance) -> list:
+    """Reasons the plan must not be read as a solution."""
+    warnings = []
+    if not solution.success:
+        warnings.append(f"IPOPT did not converge: {solution.status}")
+    if np.max(collocation_errors) > report.COLLOCATION_TOLERANCE:
+        warnings.append(f"collocation error {np.max(collocation_errors):.2e} exceeds "
+                        f"{report.COLLOCATION_TOLERANCE:.0e}")
+    if np.max(resimulation_gaps) > gap_tolerance:
+        warnings.append(f"re-simulation error {np.max(resimulation_gaps):.2e} exceeds "
+                        f"{gap_tolerance:.0e}")
+    return warnings
 
 
 def _bound_flags(arm, q, start_yaw_free: bool) -> list:

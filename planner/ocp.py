@@ -35,6 +35,7 @@ IPOPT_OPTIONS = {"ipopt.tol": 1e-6, "ipopt.max_iter": 3000, "ipopt.print_level":
 
 
 DYNAMICS_FORMS = ("implicit", "explicit")
+VIOLATION_TOLERANCE = 1e-6     # IPOPT's tolerance; smaller excesses are not reported
 
 
 @dataclass
@@ -44,6 +45,7 @@ class ConstraintBlock:
     expr: ca.SX            # stacked rows, `width` per knot
     width: int
     equality: bool = False     # always = 0 (the dynamics); others get bounds at solve time
+    unit: str = ""             # of the expression, for violation reports
 
 
 @dataclass
@@ -61,7 +63,8 @@ class OcpSolution:
 
 class OptimalControlProblem:
     def __init__(self, dynamics: SymbolicDynamics, intervals: int, scheme: str = "hermite-simpson",
-                 form: str = "implicit", symbolic: str = "SX"):
+                 form: str = "implicit", symbolic: str = "SX", max_iterations: int = 3000):
+        self.ipopt_options = dict(IPOPT_OPTIONS, **{"ipopt.max_iter": int(max_iterations)})
         self._sym = {"SX": ca.SX.sym, "MX": ca.MX.sym}[symbolic]
         if intervals < 2:
             raise ValueError(f"need at least 2 intervals, got {intervals}")
@@ -123,13 +126,14 @@ class OptimalControlProblem:
     def add_cost(self, name: str, expr) -> None:
         self._costs[name] = expr
 
-    def add_constraint(self, name: str, per_knot: dict, equality: bool = False) -> None:
+    def add_constraint(self, name: str, per_knot: dict, equality: bool = False,
+                       unit: str = "") -> None:
         """A path constraint: knot index -> expression; unless it is an equality, its
         bounds are given at solve time."""
         knots = sorted(per_knot)
         exprs = [ca.vec(per_knot[k]) for k in knots]
         self._constraints.append(ConstraintBlock(name, knots, ca.vertcat(*exprs),
-                                                 int(exprs[0].numel()), equality))
+                                                 int(exprs[0].numel()), equality, unit))
 
     def integrate_control_cost(self, running) -> ca.SX:
         """Quadrature over all intervals of running(u), with the transcription's own rule
@@ -153,7 +157,7 @@ class OptimalControlProblem:
                                                 self.X[:, k + 1], self.U[:, k], self.U[:, k + 1],
                                                 self.dt, f[k], f[k + 1])
                    for k in range(self.N)}
-        self.add_constraint("dynamics", defects, equality=True)
+        self.add_constraint("dynamics", defects, equality=True, unit="rad, rad/s")
 
     def _add_implicit_defects(self):
         tr, n, N = self.transcription, self.nq, self.N
@@ -162,7 +166,7 @@ class OptimalControlProblem:
         residual = lambda q, v, acc, u: self.dynamics.inverse_dynamics(q, v, acc, self.model) - u
         self.add_constraint("inverse dynamics at knots",
                             {k: residual(self.q(k), self.v(k), a[:, k], self.u(k))
-                             for k in range(N + 1)}, equality=True)
+                             for k in range(N + 1)}, equality=True, unit="N·m")
         defects, midpoint_residuals = {}, {}
         for k in range(N):
             x0, x1 = self.X[:, k], self.X[:, k + 1]
@@ -175,8 +179,9 @@ class OptimalControlProblem:
                                                  tr.midpoint_control(self.u(k), self.u(k + 1)))
             defects[k] = tr.defect_from_rates(x0, x1, rates[k], fm, rates[k + 1], self.dt)
         if midpoint_residuals:
-            self.add_constraint("inverse dynamics at midpoints", midpoint_residuals, equality=True)
-        self.add_constraint("dynamics", defects, equality=True)
+            self.add_constraint("inverse dynamics at midpoints", midpoint_residuals,
+                                equality=True, unit="N·m")
+        self.add_constraint("dynamics", defects, equality=True, unit="rad, rad/s")
 
     # --- build and solve ---------------------------------------------------------------
     def build(self):
@@ -200,7 +205,7 @@ class OptimalControlProblem:
         nxu = self.nx + self.nq
         g, *costs = terms(knots[:self.nx, :], knots[self.nx:nxu, :], knots[nxu:, :], *split)
         self._solver = ca.nlpsol("plan", "ipopt", {"x": w, "p": p, "f": sum(costs), "g": g},
-                                 IPOPT_OPTIONS)
+                                 self.ipopt_options)
         self._cost_function = ca.Function("cost_terms", [w, p], costs)
         self.build_s = time.perf_counter() - start
         return self
@@ -296,6 +301,18 @@ class OptimalControlProblem:
             lbg.append(np.broadcast_to(np.asarray(low, float), size))
             ubg.append(np.broadcast_to(np.asarray(high, float), size))
         return np.concatenate(lbg), np.concatenate(ubg)
+
+    def violations(self, solution: OcpSolution, dt: float, limit: int = 5) -> list:
+        """The most violated constraints, each at its worst knot: (name, time s, amount,
+        unit), worst first."""
+        found = []
+        blocks = {b.name: b for b in self._constraints}
+        for name, (values, low, high, knots) in solution.constraints.items():
+            excess = np.maximum(np.maximum(low - values, values - high), 0.0).max(axis=1)
+            worst = int(np.argmax(excess))
+            if excess[worst] > VIOLATION_TOLERANCE:
+                found.append((name, knots[worst] * dt, float(excess[worst]), blocks[name].unit))
+        return sorted(found, key=lambda v: -v[2])[:limit]
 
     def _constraint_report(self, g, lbg, ubg) -> dict:
         report, offset = {}, 0

@@ -16,6 +16,12 @@ J_CURVE_THRESHOLD_CM = 2.0
 # Largest interval defect (rad, rad/s), re-evaluated with Pinocchio, that a plan may
 # have and still count as a solution of the dynamics.
 COLLOCATION_TOLERANCE = 1e-6
+# Largest gap (rad, rad/s) between a knot and the dynamics integrated from the previous
+# knot under the interpolated torque (fine RK4) is the transcription's own local error:
+# ~1e-6 for Hermite-Simpson at N = 100 (up to 2e-4 for Model A3's light, fast hand) and
+# ~1e-3 for trapezoidal. Beyond the scheme's tolerance (`Transcription.resimulation_
+# tolerance`) the plan does not represent the arm's dynamics and is marked failed.
+RESIMULATION_SUBSTEPS = 10
 
 
 @dataclass
@@ -41,17 +47,24 @@ class Plan:
     path_shape: str
     path_bows_towards: str        # 'head' | 'feet': the side of the line the path strays to
     collocation_errors: np.ndarray   # (N,) max |defect| per interval
+    resimulation_errors: np.ndarray  # (N,) max |gap| per interval, RK4 from each knot
+    resimulation_tolerance: float
     objective: float
     cost_terms: dict
     solver: dict
     skeleton_m: np.ndarray = None        # (N+1, points, 3): shoulder, elbow, ..., hand
     urdf_text: str = ""
+    violations: list = field(default_factory=list)  # (constraint, time s, amount, unit)
     warnings: list = field(default_factory=list)   # make the plan fail
     bound_flags: list = field(default_factory=list)  # free decisions on a bound (not a failure)
 
     @property
     def max_collocation_error(self) -> float:
         return float(np.max(self.collocation_errors))
+
+    @property
+    def max_resimulation_error(self) -> float:
+        return float(np.max(self.resimulation_errors))
 
     @property
     def status(self) -> str:
@@ -84,6 +97,10 @@ class Plan:
             "max_collocation_error": self.max_collocation_error,
             "collocation_tolerance": COLLOCATION_TOLERANCE,
             "collocation_errors": _round(self.collocation_errors),
+            "max_resimulation_error": self.max_resimulation_error,
+            "resimulation_tolerance": self.resimulation_tolerance,
+            "violations": [{"constraint": name, "time_s": t, "amount": amount, "unit": unit}
+                           for name, t, amount, unit in self.violations],
             "objective": self.objective,
             "cost_terms": self.cost_terms,
             "solver": self.solver,
@@ -165,6 +182,40 @@ def collocation_errors(arm, transcription, x: np.ndarray, u: np.ndarray, dt: flo
 
     return np.array([np.max(np.abs(transcription.defect(f, x[k], x[k + 1], u[k], u[k + 1], dt)))
                      for k in range(len(x) - 1)])
+
+
+def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
+                        substeps: int = RESIMULATION_SUBSTEPS) -> np.ndarray:
+    """Restart at each knot, integrate the dynamics (Pinocchio ABA, RK4) to the next under
+    the linearly interpolated torque the transcription assumes, and return each interval's
+    largest gap. (The whole lift cannot be integrated open loop: the arm is an unstable
+    pendulum.)"""
+    nq = arm.nq
+
+    def rate(state, u0, u1, s):
+        return np.concatenate([state[nq:], arm.forward_dynamics(state[:nq], state[nq:],
+                                                                 u0 + (u1 - u0) * s)])
+
+    h = 1.0 / substeps
+    gaps = []
+    for k in range(len(x) - 1):
+        state = x[k].copy()
+        for i in range(substeps):
+            s = i * h
+            k1 = rate(state, u[k], u[k + 1], s)
+            k2 = rate(state + 0.5 * h * dt * k1, u[k], u[k + 1], s + 0.5 * h)
+            k3 = rate(state + 0.5 * h * dt * k2, u[k], u[k + 1], s + 0.5 * h)
+            k4 = rate(state + h * dt * k3, u[k], u[k + 1], s + h)
+            state = state + h * dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        gaps.append(np.max(np.abs(state - x[k + 1])))
+    return np.array(gaps)
+
+
+def describe_violation(name: str, time_s: float, amount: float, unit: str) -> str:
+    """'hand on bar at t=0.84 s, 3.1 cm' (lengths shown in cm)."""
+    if unit == "m":
+        return f"{name} at t={time_s:.2f} s, {100 * amount:.2g} cm"
+    return f"{name} at t={time_s:.2f} s, {amount:.2g} {unit}".rstrip()
 
 
 def degrees(angle_rad: float | None) -> float | None:

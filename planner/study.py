@@ -11,7 +11,7 @@ import math
 import time
 from dataclasses import dataclass, field, replace
 
-from .bench import PlanSettings, plan
+from .bench import PlanSettings, plan, start_yaw_guesses
 from .subject import STUDY_UPPER_ARM_SD_M, Subject, study_subject
 
 SWEEP_SD = (-2, -1, 0, 1, 2)
@@ -151,11 +151,6 @@ class StudyResult:
     def best(self):
         candidates = [self.plan] + [p for _, p in self.starts if p.status == "solved"]
         return min(candidates, key=lambda p: p.objective)
-
-
-def start_yaw_guesses(k: int) -> list[float]:
-    """K yaw guesses spread evenly inside the yaw range (0, 90 deg)."""
-    return [math.radians(90.0 * (i + 1) / (k + 1)) for i in range(k)]
 
 
 def run_study(tests, starts: int = 0, on_result=None) -> tuple[list[StudyResult], float]:

@@ -111,12 +111,21 @@ def _reject_unknown_keys(data: dict, source: str) -> None:
                                f"valid fields: {', '.join(known)}")
 
 
+MAX_NAME_LENGTH = 100
+
+
 def _name(value, source: str) -> str:
+    """The name becomes a folder name, so it must be a short, printable, single segment."""
     if not isinstance(value, (str, int)) or isinstance(value, bool) or not str(value).strip():
-        raise SubjectError(f"{source}: field 'name' must be a non-empty text")
+        raise SubjectError(f"{source}: field 'name' must be a non-empty text, got {value!r}")
     name = str(value).strip()
-    if any(ch in name for ch in "/\\\0") or name in (".", ".."):
+    if any(ch in name for ch in "/\\") or name in (".", ".."):
         raise SubjectError(f"{source}: field 'name' must not contain path separators: {name!r}")
+    if any(not ch.isprintable() for ch in name):
+        raise SubjectError(f"{source}: field 'name' must not contain control characters: {name!r}")
+    if len(name) > MAX_NAME_LENGTH:
+        raise SubjectError(f"{source}: field 'name' is {len(name)} characters long; the most "
+                           f"is {MAX_NAME_LENGTH}")
     return name
 
 
@@ -124,7 +133,10 @@ def _number_in_range(value, key, low, high, unit, source) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise SubjectError(f"{source}: field '{key}' must be a number in {unit}, got {value!r}")
     value = float(value)
-    if not math.isfinite(value) or not low <= value <= high:
+    if not math.isfinite(value):
+        raise SubjectError(f"{source}: field '{key}' must be a finite number in {unit}, "
+                           f"got {value!r}")
+    if not low <= value <= high:
         hint = ""
         if unit == "m" and low <= value / 100 <= high:
             hint = f" (it looks like centimetres: did you mean {value / 100:g}?)"
@@ -136,7 +148,7 @@ def _number_in_range(value, key, low, high, unit, source) -> float:
 
 
 def _condition(value, key, source) -> str:
-    if value not in CONDITIONS:
+    if not isinstance(value, str) or value not in CONDITIONS:
         raise SubjectError(f"{source}: field '{key}' must be one of {', '.join(CONDITIONS)}, "
                            f"got {value!r}")
     return value

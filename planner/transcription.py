@@ -41,6 +41,7 @@ class HermiteSimpson(Transcription):
     name = "hermite-simpson"
     order = 4
     uses_midpoint = True
+    resimulation_tolerance = 1e-3     # rad, rad/s per interval (see planner.plan)
 
     def midpoint_state(self, x0, x1, f0, f1, dt):
         return 0.5 * (x0 + x1) + dt / 8.0 * (f0 - f1)
@@ -57,6 +58,7 @@ class Trapezoidal(Transcription):
     name = "trapezoidal"
     order = 2
     uses_midpoint = False
+    resimulation_tolerance = 1e-2
 
     def defect_from_rates(self, x0, x1, f0, fm, f1, dt):
         return x1 - x0 - dt / 2.0 * (f0 + f1)
