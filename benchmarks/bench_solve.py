@@ -1,7 +1,13 @@
-"""Time model build, NLP build and solve for the standard cases (median, min-max).
+"""Time plan-lift: model build, NLP build and solve per case, against the study's way.
 
-    python benchmarks/bench_solve.py [--repeats 5] [--json plan-lift-out/bench_solve.json]
+    python benchmarks/bench_solve.py [--repeats 5] [--baseline-repeats 3] [--no-baseline]
+                                     [--json plan-lift-out/bench_solve.json]
 
+For each case: median (min-max) over the repeats of the model build (URDF -> Pinocchio ->
+parameters), the NLP build (symbolic functions and IPOPT solver from scratch) and the
+solve, IPOPT iterations and where the solve time went. The baseline (see
+baseline_opti.py) is timed in the same run and our speed-up printed as a ratio. Then the
+full study, and one plan in a fresh process (what a user running `plan-lift` waits).
 A script, not a test: it prints a table and writes JSON; it never passes or fails on time.
 """
 from __future__ import annotations
@@ -10,27 +16,31 @@ import argparse
 import json
 import pathlib
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 
-from cli.files import read_subject
-from planner import bench
-from planner.bench import BenchProblem, PlanSettings
-from planner.model import ArmModel, dynamics_for
-from planner.subject import study_subject
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
-EXAMPLES = pathlib.Path(__file__).resolve().parents[1] / "examples"
+from baseline_opti import solve_baseline              # noqa: E402
+from cli.files import read_subject                     # noqa: E402
+from planner import bench, study                       # noqa: E402
+from planner.bench import BenchProblem, PlanSettings   # noqa: E402
+from planner.model import ArmModel, dynamics_for       # noqa: E402
+from planner.subject import study_subject              # noqa: E402
+
+REPO = pathlib.Path(__file__).resolve().parents[1]
+EXAMPLES = REPO / "examples"
 
 
 def cases():
-    yield "Model A, average subject (A1.1)", study_subject(), PlanSettings(model="A")
-    yield ("Model B, fixed yaw 0, narrow grip (B1.1)", study_subject(),
-           PlanSettings(model="B", start_yaw_rad=0.0))
-    yield ("Model B, free yaw + straight path (B3.1)", study_subject(),
+    yield "A average (A1.1)", study_subject(), PlanSettings(model="A")
+    yield "B narrow, yaw 0 (B1.1)", study_subject(), PlanSettings(model="B", start_yaw_rad=0.0)
+    yield ("B free yaw + straight path (B3.1)", study_subject(),
            PlanSettings(model="B", straight_path=True))
     for name in ("case-shoulder", "case-elbow"):
-        yield f"Model B, {name} (default problem)", read_subject(EXAMPLES / f"{name}.yaml"), \
-            PlanSettings()
+        yield f"B {name} (default problem)", read_subject(EXAMPLES / f"{name}.yaml"), PlanSettings()
 
 
 def _timed(fn):
@@ -39,50 +49,88 @@ def _timed(fn):
     return time.perf_counter() - start, result
 
 
-def measure(subject, settings, repeats):
-    model_s, nlp_s, solve_s, iterations = [], [], [], []
-    for _ in range(repeats):
-        t, arm = _timed(lambda: ArmModel.build(subject, settings.model, settings.inertia))
-        model_s.append(t)
-        dynamics_for.cache_clear()           # time the symbolic build from scratch
-        t, _ = _timed(lambda: BenchProblem(dynamics_for(arm.dynamics.topology),
-                                           arm.layout.planar, settings.intervals, settings.scheme))
-        nlp_s.append(t)
-    bench.plan(subject, settings)            # warm the planner's own cache
-    for _ in range(repeats):
-        result = bench.plan(subject, settings)
-        solve_s.append(result.solver["solve_s"])
-        iterations.append(result.solver["iterations"])
-    return {"model_build_s": _stats(model_s), "nlp_build_s": _stats(nlp_s),
-            "solve_s": _stats(solve_s), "iterations": iterations,
-            "effort_Nms": result.effort_Nms, "grip_width_pct": result.grip_width_pct,
-            "max_collocation_error": result.max_collocation_error, "status": result.status}
-
-
 def _stats(values):
     return {"median": statistics.median(values), "min": min(values), "max": max(values),
             "n": len(values)}
 
 
-def _fmt(s):
-    return f"{s['median']:.3f} ({s['min']:.3f}-{s['max']:.3f})"
+def measure(subject, settings, repeats):
+    model_s, nlp_s = [], []
+    for _ in range(repeats):
+        t, arm = _timed(lambda: ArmModel.build(subject, settings.model, settings.inertia))
+        model_s.append(t)
+        dynamics_for.cache_clear()           # the symbolic build from scratch, every time
+        t, _ = _timed(lambda: BenchProblem(dynamics_for(arm.dynamics.topology), arm.layout.planar,
+                                           settings.intervals, settings.scheme,
+                                           settings.dynamics_form))
+        nlp_s.append(t)
+    bench.plan(subject, settings)            # build the planner's own cached NLP once
+    plans = [bench.plan(subject, settings) for _ in range(repeats)]
+    split = {k: statistics.median(p.solver["time_split_s"][k] for p in plans)
+             for k in plans[0].solver["time_split_s"]}
+    last = plans[-1]
+    return {"model_build_s": _stats(model_s), "nlp_build_s": _stats(nlp_s),
+            "solve_s": _stats([p.solver["solve_s"] for p in plans]),
+            "iterations": [p.solver["iterations"] for p in plans], "solve_split_s": split,
+            "effort_Nms": last.effort_Nms, "grip_width_pct": last.grip_width_pct,
+            "max_collocation_error": last.max_collocation_error, "status": last.status}
+
+
+def measure_baseline(subject, settings, repeats):
+    runs = [solve_baseline(subject, settings) for _ in range(repeats)]
+    return {"build_s": _stats([r["build_s"] for r in runs]),
+            "solve_s": _stats([r["solve_s"] for r in runs]),
+            "iterations": [r["iterations"] for r in runs], "status": runs[-1]["status"],
+            "effort_Nms": runs[-1]["effort_Nms"]}
+
+
+def fresh_process_plan() -> float:
+    """Wall time of `plan-lift examples/case-elbow.yaml --no-figures` in a new process."""
+    with tempfile.TemporaryDirectory() as tmp:
+        t, _ = _timed(lambda: subprocess.run(
+            [sys.executable, "-m", "cli", str(EXAMPLES / "case-elbow.yaml"), "--no-figures",
+             "--out", f"{tmp}/out"], cwd=REPO, check=True, capture_output=True))
+    return t
+
+
+def _fmt(s, scale=1.0, digits=3):
+    return f"{s['median'] * scale:.{digits}f} ({s['min'] * scale:.{digits}f}-{s['max'] * scale:.{digits}f})"
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__)
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--repeats", type=int, default=5)
+    parser.add_argument("--baseline-repeats", type=int, default=3)
+    parser.add_argument("--no-baseline", action="store_true")
     parser.add_argument("--json", default="plan-lift-out/bench_solve.json")
     args = parser.parse_args(argv)
     rows = {}
-    print(f"{'case':<46} {'model build s':>22} {'NLP build s':>22} {'solve s':>22} iters")
+    print(f"{'case':<36} {'model build ms':>20} {'NLP build s':>20} {'solve ms':>20} {'iter':>4}"
+          f" {'baseline solve s':>22} {'b.iter':>6} {'speed-up':>8}")
     for name, subject, settings in cases():
         r = rows[name] = measure(subject, settings, args.repeats)
-        print(f"{name:<46} {_fmt(r['model_build_s']):>22} {_fmt(r['nlp_build_s']):>22} "
-              f"{_fmt(r['solve_s']):>22} {statistics.median(r['iterations']):.0f}", flush=True)
+        line = (f"{name:<36} {_fmt(r['model_build_s'], 1000, 1):>20} {_fmt(r['nlp_build_s']):>20} "
+                f"{_fmt(r['solve_s'], 1000, 0):>20} {statistics.median(r['iterations']):4.0f}")
+        if not args.no_baseline:
+            b = r["baseline"] = measure_baseline(subject, settings, args.baseline_repeats)
+            r["speedup_solve"] = b["solve_s"]["median"] / r["solve_s"]["median"]
+            line += (f" {_fmt(b['solve_s'], 1, 2):>22} {statistics.median(b['iterations']):6.0f} "
+                     f"{r['speedup_solve']:7.0f}x")
+        print(line, flush=True)
+    default = rows["B case-elbow (default problem)"]
+    print("\nwhere the default problem's solve goes (median ms): " + ", ".join(
+        f"{k.removesuffix('_s')} {1000 * v:.0f}" for k, v in default["solve_split_s"].items()))
+    t, (results, _) = _timed(lambda: study.run_study(study.study_tests()))
+    extra = {"study_total_s": t, "study_tests": len(results),
+             "fresh_process_plan_s": fresh_process_plan()}
+    print(f"full study ({len(results)} tests, this process, NLPs already built): {t:.1f} s")
+    print(f"one plan in a fresh process (import, build, solve, write): "
+          f"{extra['fresh_process_plan_s']:.2f} s")
     out = pathlib.Path(args.json)
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"repeats": args.repeats, "cases": rows}, indent=1))
+    tmp.write_text(json.dumps({"repeats": args.repeats, "cases": rows, **extra}, indent=1))
     tmp.replace(out)
     print(f"wrote {out}")
     return 0

@@ -22,9 +22,21 @@ def _study(argv) -> int:
     return study.run(argv)
 
 
+def _sweep(argv) -> int:
+    from . import sweep
+    return sweep.run_sweep(argv)
+
+
+def _population(argv) -> int:
+    from . import sweep
+    return sweep.run_population(argv)
+
+
 # name -> (one-line help, function(argv) -> exit code)
 SUBCOMMANDS: dict = {
     "study": ("rerun the source study's tests and answer its questions Q1-Q4", _study),
+    "sweep": ("plan every subject of a population CSV, resumable, local or on Dask", _sweep),
+    "population": ("draw realistic random subjects as CSV", _population),
 }
 
 
@@ -82,11 +94,8 @@ def _positive(kind):
     return parse
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="plan-lift", description=(
-        "Plan the safest bench-press technique (bar path, grip) for one lifter. "
-        "Commands: " + (", ".join(SUBCOMMANDS) or "none yet") + "."))
-    parser.add_argument("subject", help="subject YAML file (see examples/)")
+def add_settings_arguments(parser) -> None:
+    """The planner settings, shared by the plan and sweep commands."""
     parser.add_argument("--model", choices=("A", "A3", "B"), default="B",
                         help="arm model: A (2D, 2 DoF), A3 (2D with wrist), B (3D, 3 DoF); default B")
     parser.add_argument("--grip", type=_grip, default="free", metavar="free|PCT",
@@ -109,6 +118,14 @@ def build_parser() -> argparse.ArgumentParser:
                         default="hermite-simpson", help="collocation scheme")
     parser.add_argument("--max-iterations", type=_positive(int), default=3000, metavar="K",
                         help="IPOPT iteration limit (default 3000, the study's)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="plan-lift", description=(
+        "Plan the safest bench-press technique (bar path, grip) for one lifter. "
+        "Commands: " + (", ".join(SUBCOMMANDS) or "none yet") + "."))
+    parser.add_argument("subject", help="subject YAML file (see examples/)")
+    add_settings_arguments(parser)
     parser.add_argument("--out", metavar="DIR",
                         help=f"output folder; default {DEFAULT_OUT}/<subject name>/")
     parser.add_argument("--force", action="store_true", help="replace an existing output folder")

@@ -322,7 +322,8 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         collocation_errors=errors, resimulation_errors=gaps, resimulation_tolerance=gap_tolerance,
         violations=problem.ocp.violations(solution, dt), objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
-                "iterations": solution.iterations, "solve_s": solution.solve_s, **timings},
+                "iterations": solution.iterations, "solve_s": solution.solve_s,
+                "time_split_s": solution.time_split_s, **timings},
         warnings=warnings,
         bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None))
 

@@ -59,6 +59,20 @@ class OcpSolution:
     success: bool
     iterations: int
     solve_s: float
+    time_split_s: dict = field(default_factory=dict)   # where IPOPT's time went
+
+
+def _time_split(stats: dict, solve_s: float) -> dict:
+    """IPOPT's wall time by NLP function; the rest is IPOPT itself (mostly the sparse
+    linear solver)."""
+    parts = {"hessian_s": "t_wall_nlp_hess_l", "constraint_jacobian_s": "t_wall_nlp_jac_g",
+             "gradient_s": "t_wall_nlp_grad_f", "functions_s": ("t_wall_nlp_f", "t_wall_nlp_g")}
+    split = {}
+    for name, keys in parts.items():
+        keys = keys if isinstance(keys, tuple) else (keys,)
+        split[name] = float(sum(stats.get(k, 0.0) for k in keys))
+    split["ipopt_internal_s"] = max(solve_s - sum(split.values()), 0.0)
+    return split
 
 
 class OptimalControlProblem:
@@ -246,7 +260,7 @@ class OptimalControlProblem:
         return OcpSolution(x, u, float(result["f"]), dict(zip(self._costs, costs)),
                            self._constraint_report(np.array(result["g"]).ravel(), lbg, ubg),
                            stats["return_status"], bool(stats["success"]),
-                           int(stats["iter_count"]), solve_s)
+                           int(stats["iter_count"]), solve_s, _time_split(stats, solve_s))
 
     def _extra_bounds(self):
         low = np.full((self.N + 1, self.n_extra), -np.inf)

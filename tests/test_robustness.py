@@ -90,7 +90,8 @@ def _run_json(tmp_path, name):
                              "--no-figures", "--out", str(tmp_path / name)],
                             cwd=REPO, capture_output=True, text=True, check=True)
     plan = json.loads(result.stdout)
-    for key in ("solve_s", "build_s", "model_build_s", "nlp_build_s", "nlp_first_build_s"):
+    for key in ("solve_s", "build_s", "model_build_s", "nlp_build_s", "nlp_first_build_s",
+                "time_split_s"):
         plan["solver"].pop(key)
     return plan
 
