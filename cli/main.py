@@ -32,11 +32,17 @@ def _population(argv) -> int:
     return sweep.run_population(argv)
 
 
+def _cache(argv) -> int:
+    from . import cache
+    return cache.run(argv)
+
+
 # name -> (one-line help, function(argv) -> exit code)
 SUBCOMMANDS: dict = {
     "study": ("rerun the source study's tests and answer its questions Q1-Q4", _study),
     "sweep": ("plan every subject of a population CSV, resumable, local or on Dask", _sweep),
     "population": ("draw realistic random subjects as CSV", _population),
+    "cache": ("compile NLPs once so later runs start fast (warm | info | clear)", _cache),
 }
 
 

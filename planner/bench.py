@@ -14,6 +14,7 @@ import casadi as ca
 import numpy as np
 
 from . import plan as report
+from . import solver_cache
 from .model import ArmModel, dynamics_for
 from .ocp import OptimalControlProblem
 
@@ -104,7 +105,20 @@ class BenchProblem:
         if not planar:
             ocp.add_constraint("hand on bar", {k: ocp.hand(k)[1] - ocp.hand(0)[1]
                                                for k in range(1, N + 1)}, unit="m")
-        ocp.build()
+        self.key = solver_cache.problem_key((dynamics.topology, planar, intervals, scheme, form,
+                                             max_iterations))
+        start = time.perf_counter()
+        loaded = solver_cache.load(self.key, ocp.ipopt_options)
+        if loaded:
+            ocp.use_compiled(*loaded, load_s=time.perf_counter() - start)
+        else:
+            ocp.build()
+
+    def compile(self):
+        """Compile this problem's NLP into the solver cache (planner.solver_cache)."""
+        if self.ocp.compiled:
+            return solver_cache.library_path(self.key)
+        return solver_cache.compile_problem(self.key, self.ocp._solver, self.ocp._cost_function)
 
 
 @functools.lru_cache(maxsize=16)
@@ -131,7 +145,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
                                  *initial_guess(arm, settings, start_yaw),
                                  _constraint_bounds(settings))
     timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
-               "nlp_build_s": nlp_build_s,
+               "nlp_build_s": nlp_build_s, "nlp_compiled": problem.ocp.compiled,
                "nlp_first_build_s": problem.ocp.build_s}
     return _to_plan(arm, settings, weights, solution, problem, timings, start_yaw)
 

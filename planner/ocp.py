@@ -221,7 +221,14 @@ class OptimalControlProblem:
         self._solver = ca.nlpsol("plan", "ipopt", {"x": w, "p": p, "f": sum(costs), "g": g},
                                  self.ipopt_options)
         self._cost_function = ca.Function("cost_terms", [w, p], costs)
-        self.build_s = time.perf_counter() - start
+        self.build_s, self.compiled = time.perf_counter() - start, False
+        return self
+
+    def use_compiled(self, solver, cost_function, load_s: float) -> "OptimalControlProblem":
+        """Use a solver compiled earlier for this exact problem (planner.solver_cache)
+        instead of building one."""
+        self._solver, self._cost_function = solver, cost_function
+        self.build_s, self.compiled = load_s, True
         return self
 
     def constraint_names(self):

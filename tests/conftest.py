@@ -1,6 +1,12 @@
+import os
 import pathlib
+import tempfile
 
 import pytest
+
+# Tests build their NLPs in-process: a user's compiled cache must not change what they
+# exercise (the cache has its own test, which sets its own folder).
+os.environ["PLAN_LIFT_CACHE"] = tempfile.mkdtemp(prefix="plan-lift-test-cache-")
 
 from planner.subject import study_subject
 

@@ -1,0 +1,64 @@
+"""plan-lift cache warm|info|clear: compiled NLPs kept between runs (planner.solver_cache).
+
+    plan-lift cache warm [--model B] [planner settings]   compile the NLP of that problem
+    plan-lift cache info                                   where the cache is, what it holds
+    plan-lift cache clear                                  remove every compiled NLP
+"""
+from __future__ import annotations
+
+import time
+
+from .files import UserError
+
+
+def cache_parser():
+    from .main import _Parser, add_settings_arguments
+    parser = _Parser(prog="plan-lift cache", description=(
+        "Compile a problem's NLP once (C code, the system compiler) so that later runs "
+        "load it in milliseconds instead of building it (~1.5 s for Model B)."))
+    parser.add_argument("action", choices=("warm", "info", "clear"))
+    add_settings_arguments(parser)
+    parser.add_argument("--debug", action="store_true", help="show tracebacks")
+    return parser
+
+
+def run(argv) -> int:
+    args = cache_parser().parse_args(argv)
+    from planner import solver_cache
+    if args.action == "clear":
+        print(f"removed {solver_cache.clear()} compiled NLP(s) from {solver_cache.cache_dir()}")
+        return 0
+    if args.action == "info":
+        folder = solver_cache.cache_dir()
+        files = sorted(folder.glob("plan_nlp_*.so")) if folder.exists() else []
+        print(f"cache folder: {folder} (set {solver_cache.CACHE_ENV} to move it)")
+        print(f"C compiler: {solver_cache.compiler() or 'none found'}")
+        for path in files:
+            print(f"  {path.name}  {path.stat().st_size / 1e6:.1f} MB")
+        print(f"{len(files)} compiled NLP(s)")
+        return 0
+    return _warm(args)
+
+
+def _warm(args) -> int:
+    from planner import solver_cache
+    from planner.bench import bench_problem
+    from planner.model import ArmModel
+    from planner.subject import study_subject
+    from .main import settings_from_args
+    settings = settings_from_args(args)
+    arm = ArmModel.build(study_subject(), settings.model, settings.inertia)
+    problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
+                            settings.scheme, settings.dynamics_form, settings.max_iterations)
+    if problem.ocp.compiled:
+        print(f"already compiled: {solver_cache.library_path(problem.key)}")
+        return 0
+    print(f"compiling the Model {settings.model} NLP (N={settings.intervals}, {settings.scheme}); "
+          "this takes a few minutes, once ...", flush=True)
+    start = time.perf_counter()
+    try:
+        path = problem.compile()
+    except solver_cache.CacheError as error:
+        raise UserError(str(error)) from None
+    print(f"compiled in {time.perf_counter() - start:.0f} s: {path}")
+    return 0
