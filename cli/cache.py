@@ -17,6 +17,9 @@ def cache_parser():
         "Compile a problem's NLP once (C code, the system compiler) so that later runs "
         "load it in milliseconds instead of building it (~1.5 s for Model B)."))
     parser.add_argument("action", choices=("warm", "info", "clear"))
+    parser.add_argument("--optimize", type=int, choices=(0, 1), default=1,
+                        help="C optimisation level: 1 (default; Model B ~5.5 min to compile, "
+                             "functions 3x faster) or 0 (~70 s, as fast as no compile)")
     add_settings_arguments(parser)
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     return parser
@@ -42,22 +45,27 @@ def run(argv) -> int:
 
 def _warm(args) -> int:
     from planner import solver_cache
-    from planner.bench import bench_problem
-    from planner.model import ArmModel
+    from planner.bench import BenchProblem, bench_problem
+    from planner.model import ArmModel, dynamics_for
     from planner.subject import study_subject
     from .main import settings_from_args
     settings = settings_from_args(args)
     arm = ArmModel.build(study_subject(), settings.model, settings.inertia)
-    problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
-                            settings.scheme, settings.dynamics_form, settings.max_iterations)
-    if problem.ocp.compiled:
-        print(f"already compiled: {solver_cache.library_path(problem.key)}")
+    key = (arm.dynamics.topology, arm.layout.planar, settings.intervals, settings.scheme,
+           settings.dynamics_form, settings.max_iterations)
+    existing = solver_cache.library_path(solver_cache.problem_key(key), args.optimize)
+    if existing.exists():
+        print(f"already compiled: {existing}")
         return 0
-    print(f"compiling the Model {settings.model} NLP (N={settings.intervals}, {settings.scheme}); "
-          "this takes a few minutes, once ...", flush=True)
+    bench_problem.cache_clear()
+    problem = BenchProblem(dynamics_for(arm.dynamics.topology), arm.layout.planar,
+                           settings.intervals, settings.scheme, settings.dynamics_form,
+                           settings.max_iterations, use_cache=False)
+    print(f"compiling the Model {settings.model} NLP (N={settings.intervals}, {settings.scheme}) "
+          f"at -O{args.optimize}; this takes a while, once ...", flush=True)
     start = time.perf_counter()
     try:
-        path = problem.compile()
+        path = problem.compile(args.optimize)
     except solver_cache.CacheError as error:
         raise UserError(str(error)) from None
     print(f"compiled in {time.perf_counter() - start:.0f} s: {path}")

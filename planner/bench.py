@@ -73,7 +73,7 @@ class BenchProblem:
     """Flat-bench terms on a collocation problem; numbers come in at solve time."""
 
     def __init__(self, dynamics, planar: bool, intervals: int, scheme: str,
-                 form: str = "implicit", max_iterations: int = 3000):
+                 form: str = "implicit", max_iterations: int = 3000, use_cache: bool = True):
         self.planar = planar
         ocp = self.ocp = OptimalControlProblem(dynamics, intervals, scheme, form,
                                                max_iterations=max_iterations)
@@ -108,17 +108,19 @@ class BenchProblem:
         self.key = solver_cache.problem_key((dynamics.topology, planar, intervals, scheme, form,
                                              max_iterations))
         start = time.perf_counter()
-        loaded = solver_cache.load(self.key, ocp.ipopt_options)
+        loaded = solver_cache.load(self.key, ocp.ipopt_options) if use_cache else None
         if loaded:
             ocp.use_compiled(*loaded, load_s=time.perf_counter() - start)
         else:
             ocp.build()
 
-    def compile(self):
-        """Compile this problem's NLP into the solver cache (planner.solver_cache)."""
+    def compile(self, optimize: int = solver_cache.DEFAULT_OPTIMIZE):
+        """Compile this problem's NLP into the solver cache (planner.solver_cache).
+        Needs the in-process build: a solver loaded from the cache has no symbols."""
         if self.ocp.compiled:
-            return solver_cache.library_path(self.key)
-        return solver_cache.compile_problem(self.key, self.ocp._solver, self.ocp._cost_function)
+            raise solver_cache.CacheError("this problem was loaded from the cache already")
+        return solver_cache.compile_problem(self.key, self.ocp._solver, self.ocp._cost_function,
+                                            optimize)
 
 
 @functools.lru_cache(maxsize=16)

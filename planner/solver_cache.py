@@ -25,9 +25,11 @@ import casadi as ca
 CACHE_ENV = "PLAN_LIFT_CACHE"
 NLP_FUNCTIONS = ("nlp_f", "nlp_g", "nlp_grad_f", "nlp_jac_g", "nlp_hess_l", "nlp_grad")
 COST_FUNCTION = "cost_terms"
-# -O1: measured ~2x faster function evaluation than -O0 for the same cost in build time
-# order of minutes; the compile happens once per shape and machine.
-COMPILE_FLAGS = ("-O0", "-shared", "-fPIC")
+# Measured on the Model B NLP (N = 100): -O0 compiles in ~70 s and evaluates the Hessian
+# as fast as CasADi's virtual machine (4.1 ms); -O1 takes ~5.5 min and is 3x faster
+# (1.3 ms). The compile happens once per problem shape and machine.
+OPTIMIZE_LEVELS = (0, 1)
+DEFAULT_OPTIMIZE = 1
 _SOURCES = ("ocp.py", "bench.py", "dynamics.py", "transcription.py")
 
 
@@ -53,14 +55,22 @@ def problem_key(shape: tuple) -> str:
     return digest.hexdigest()[:24]
 
 
-def library_path(key: str) -> pathlib.Path:
-    return cache_dir() / f"plan_nlp_{key}.so"
+def library_path(key: str, optimize: int) -> pathlib.Path:
+    return cache_dir() / f"plan_nlp_{key}_O{optimize}.so"
+
+
+def compiled_library(key: str) -> pathlib.Path | None:
+    """The most optimised library compiled for this key, if any."""
+    for level in sorted(OPTIMIZE_LEVELS, reverse=True):
+        if library_path(key, level).exists():
+            return library_path(key, level)
+    return None
 
 
 def load(key: str, options: dict):
     """(solver, cost function) from the compiled library, or None if not compiled."""
-    path = library_path(key)
-    if not path.exists():
+    path = compiled_library(key)
+    if path is None:
         return None
     try:
         return (ca.nlpsol("plan", "ipopt", str(path), options),
@@ -69,13 +79,14 @@ def load(key: str, options: dict):
         return None            # a damaged or foreign file: build in-process instead
 
 
-def compile_problem(key: str, solver, cost_function) -> pathlib.Path:
+def compile_problem(key: str, solver, cost_function,
+                    optimize: int = DEFAULT_OPTIMIZE) -> pathlib.Path:
     """Generate and compile the NLP's functions; the library appears atomically."""
     cc = compiler()
     if cc is None:
         raise CacheError("no C compiler found (set CC or install gcc); plan-lift keeps "
                          "building the NLP in each run instead")
-    target = library_path(key)
+    target = library_path(key, optimize)
     target.parent.mkdir(parents=True, exist_ok=True)
     with tempfile.TemporaryDirectory(dir=target.parent) as work:
         generator = ca.CodeGenerator("plan_nlp.c")
@@ -85,7 +96,8 @@ def compile_problem(key: str, solver, cost_function) -> pathlib.Path:
         generator.add(cost_function)
         generator.generate(work + os.sep)
         built = pathlib.Path(work) / target.name
-        result = subprocess.run([cc, *COMPILE_FLAGS, "plan_nlp.c", "-o", built.name],
+        result = subprocess.run([cc, f"-O{optimize}", "-shared", "-fPIC", "plan_nlp.c",
+                                 "-o", built.name],
                                 cwd=work, capture_output=True, text=True)
         if result.returncode != 0:
             raise CacheError(f"the C compiler failed: {result.stderr.strip()[:500]}")

@@ -9,7 +9,7 @@ from planner.model import ArmModel
 from planner.subject import study_subject
 
 SMALL = PlanSettings(model="A", intervals=30)
-SMALL_ARGS = ["--model", "A", "--intervals", "30"]
+SMALL_ARGS = ["--model", "A", "--intervals", "30", "--optimize", "0"]   # fast to compile
 
 
 @pytest.fixture
@@ -51,7 +51,7 @@ def test_without_a_compiler_warm_says_so_and_plans_still_work(cache, monkeypatch
 def test_a_damaged_library_is_ignored(cache):
     topology = ArmModel.build(study_subject(), "A").dynamics.topology
     problem = bench.bench_problem(topology, True, 30, "hermite-simpson")
-    path = solver_cache.library_path(problem.key)
+    path = solver_cache.library_path(problem.key, 1)
     path.parent.mkdir(parents=True)
     path.write_bytes(b"not a shared library")
     bench.bench_problem.cache_clear()
