@@ -37,12 +37,24 @@ def _cache(argv) -> int:
     return cache.run(argv)
 
 
+def _view(argv) -> int:
+    from . import view
+    return view.run_view(argv)
+
+
+def _compare(argv) -> int:
+    from . import view
+    return view.run_compare(argv)
+
+
 # name -> (one-line help, function(argv) -> exit code)
 SUBCOMMANDS: dict = {
     "study": ("rerun the source study's tests and answer its questions Q1-Q4", _study),
     "sweep": ("plan every subject of a population CSV, resumable, local or on Dask", _sweep),
     "population": ("draw realistic random subjects as CSV", _population),
     "cache": ("compile NLPs once so later runs start fast (warm | info | clear)", _cache),
+    "view": ("play a plan in a live Meshcat viewer", _view),
+    "compare": ("overlay several plans and print their numbers side by side", _compare),
 }
 
 
@@ -138,6 +150,10 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     parser.add_argument("--json", action="store_true",
                         help="print plan.json to stdout instead of the summary")
+    parser.add_argument("--view", action="store_true",
+                        help="then play the plan in a live Meshcat viewer (see plan-lift view)")
+    parser.add_argument("--seconds", type=_positive(float), metavar="S",
+                        help="with --view: stop serving after S seconds")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     return parser
 
@@ -163,13 +179,19 @@ def run_plan(argv) -> int:
         raise UserError(f"{args.subject}: {error}") from None
     if result.status != "solved":
         return _report_failure(result, out_dir, args)
+    from planner.viz import animation_html, plan_scene, plan_title
     figures = {} if args.no_figures else {
         name: png_bytes(fig) for name, fig in plan_figures(result).items()}
-    written = write_folder(out_dir, plan_files(result, figures), force=args.force)
+    files = plan_files(result, figures)
+    files["animation.html"] = animation_html(plan_scene(result), plan_title(result)).encode()
+    written = write_folder(out_dir, files, force=args.force)
     if args.json:
         print(json.dumps(result.to_dict(), indent=1))
     else:
         print(summary(result, written, len(figures)))
+    if args.view:
+        from .view import serve
+        return serve(result, args.seconds)
     return EXIT_OK
 
 
@@ -213,7 +235,7 @@ def summary(plan, out_dir, n_figures: int) -> str:
     lines.append(f"  status          {plan.status}" + (
         "" if not plan.warnings else " - " + "; ".join(plan.warnings)))
     lines.append(f"  wrote           {out_dir}/ (plan.json, trajectory.csv, URDF, "
-                 f"{n_figures} figures)")
+                 f"{n_figures} figures, animation.html)")
     return "\n".join(lines)
 
 

@@ -69,10 +69,10 @@ def path_projections(series, title: str):
     return fig
 
 
-def torque_overlay(series, title: str):
+def torque_overlay(series, title: str, joints=None):
     """One panel per joint, one line per (label, plan): torque profiles of a sweep."""
     plt = _pyplot()
-    joints = series[0][1].joints
+    joints = joints or series[0][1].joints
     fig, axes = plt.subplots(1, len(joints), figsize=(5 * len(joints), 4.2), squeeze=False)
     for ax, joint in zip(axes[0], joints):
         for n, (label, p) in enumerate(series):

@@ -98,6 +98,7 @@ class Plan:
             "collocation_tolerance": COLLOCATION_TOLERANCE,
             "collocation_errors": _round(self.collocation_errors),
             "max_resimulation_error": self.max_resimulation_error,
+            "resimulation_errors": _round(self.resimulation_errors),
             "resimulation_tolerance": self.resimulation_tolerance,
             "violations": [{"constraint": name, "time_s": t, "amount": amount, "unit": unit}
                            for name, t, amount, unit in self.violations],
@@ -107,6 +108,22 @@ class Plan:
             "warnings": list(self.warnings),
             "bound_flags": list(self.bound_flags),
         }
+
+    @classmethod
+    def from_dict(cls, d: dict) -> "Plan":
+        """A plan read back from its plan.json (for viewing and comparing)."""
+        arrays = ("time_s", "q_rad", "v_rad_s", "tau_Nm", "hand_path_m", "collocation_errors",
+                  "resimulation_errors")
+        simple = ("subject", "model", "inertia", "settings", "weights", "effort_Nms",
+                  "peak_torque_Nm", "yaw_start_deg", "yaw_end_deg", "grip_width_cm",
+                  "grip_width_pct", "path_deviation_cm", "path_shape", "path_bows_towards",
+                  "objective", "cost_terms", "solver", "warnings", "bound_flags")
+        values = {k: np.asarray(d[k], float) for k in arrays}
+        values.update({k: d[k] for k in simple})
+        values["violations"] = [(v["constraint"], v["time_s"], v["amount"], v["unit"])
+                                for v in d.get("violations", [])]
+        return cls(joints=tuple(d["joints"]), resimulation_tolerance=d["resimulation_tolerance"],
+                   **values)
 
     def trajectory_header(self) -> list:
         cols = ["time_s"]
