@@ -62,7 +62,7 @@ def measure(subject, settings, repeats):
         dynamics_for.cache_clear()           # the symbolic build from scratch, every time
         t, _ = _timed(lambda: BenchProblem(dynamics_for(arm.dynamics.topology), arm.layout.planar,
                                            settings.intervals, settings.scheme,
-                                           settings.dynamics_form))
+                                           settings.dynamics_form, use_cache=False))
         nlp_s.append(t)
     bench.plan(subject, settings)            # build the planner's own cached NLP once
     plans = [bench.plan(subject, settings) for _ in range(repeats)]
@@ -72,6 +72,7 @@ def measure(subject, settings, repeats):
     return {"model_build_s": _stats(model_s), "nlp_build_s": _stats(nlp_s),
             "solve_s": _stats([p.solver["solve_s"] for p in plans]),
             "iterations": [p.solver["iterations"] for p in plans], "solve_split_s": split,
+            "nlp": "compiled cache" if last.solver["nlp_compiled"] else "built in-process",
             "effort_Nms": last.effort_Nms, "grip_width_pct": last.grip_width_pct,
             "max_collocation_error": last.max_collocation_error, "status": last.status}
 
@@ -82,6 +83,26 @@ def measure_baseline(subject, settings, repeats):
             "solve_s": _stats([r["solve_s"] for r in runs]),
             "iterations": [r["iterations"] for r in runs], "status": runs[-1]["status"],
             "effort_Nms": runs[-1]["effort_Nms"]}
+
+
+def warm_cache_new_subject(repeats: int):
+    """Model build + NLP (loaded from the compiled cache) + solve for the default problem
+    of case-elbow, as a new process would do it; None when the cache holds no library."""
+    from planner import solver_cache
+    subject, settings = read_subject(EXAMPLES / "case-elbow.yaml"), PlanSettings()
+    times, solves = [], []
+    for _ in range(repeats):
+        bench.bench_problem.cache_clear()
+        dynamics_for.cache_clear()
+        t, result = _timed(lambda: bench.plan(subject, settings))
+        if not result.solver["nlp_compiled"]:
+            return None
+        times.append(result.solver["build_s"] + result.solver["solve_s"])
+        solves.append(result.solver["solve_s"])
+    bench.bench_problem.cache_clear()
+    return {"library": str(solver_cache.compiled_library(bench.bench_problem(
+                ArmModel.build(subject).dynamics.topology, False, 100, "hermite-simpson").key)),
+            "build_plus_solve_s": _stats(times), "solve_s": _stats(solves)}
 
 
 def fresh_process_plan() -> float:
@@ -111,19 +132,28 @@ def main(argv=None):
     for name, subject, settings in cases():
         r = rows[name] = measure(subject, settings, args.repeats)
         line = (f"{name:<36} {_fmt(r['model_build_s'], 1000, 1):>20} {_fmt(r['nlp_build_s']):>20} "
-                f"{_fmt(r['solve_s'], 1000, 0):>20} {statistics.median(r['iterations']):4.0f}")
+                f"{_fmt(r['solve_s'], 1000, 0):>20} {statistics.median(r['iterations']):4.0f}"
+                f"{'*' if r['nlp'] == 'compiled cache' else ' '}")
         if not args.no_baseline:
             b = r["baseline"] = measure_baseline(subject, settings, args.baseline_repeats)
             r["speedup_solve"] = b["solve_s"]["median"] / r["solve_s"]["median"]
             line += (f" {_fmt(b['solve_s'], 1, 2):>22} {statistics.median(b['iterations']):6.0f} "
                      f"{r['speedup_solve']:7.0f}x")
         print(line, flush=True)
+    print("* solved with the NLP compiled by `plan-lift cache warm`")
     default = rows["B case-elbow (default problem)"]
     print("\nwhere the default problem's solve goes (median ms): " + ", ".join(
         f"{k.removesuffix('_s')} {1000 * v:.0f}" for k, v in default["solve_split_s"].items()))
     t, (results, _) = _timed(lambda: study.run_study(study.study_tests()))
     extra = {"study_total_s": t, "study_tests": len(results),
-             "fresh_process_plan_s": fresh_process_plan()}
+             "fresh_process_plan_s": fresh_process_plan(),
+             "warm_cache": warm_cache_new_subject(args.repeats)}
+    if extra["warm_cache"]:
+        w = extra["warm_cache"]
+        print(f"new subject with the compiled cache (model + NLP load + solve): "
+              f"{_fmt(w['build_plus_solve_s'])} s, solve {_fmt(w['solve_s'], 1000, 0)} ms")
+    else:
+        print("no compiled NLP in the cache: run `plan-lift cache warm` to measure it")
     print(f"full study ({len(results)} tests, this process, NLPs already built): {t:.1f} s")
     print(f"one plan in a fresh process (import, build, solve, write): "
           f"{extra['fresh_process_plan_s']:.2f} s")

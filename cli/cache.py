@@ -12,8 +12,8 @@ from .files import UserError
 
 
 def cache_parser():
-    from .main import _Parser, add_settings_arguments
-    parser = _Parser(prog="plan-lift cache", description=(
+    from .main import Parser, add_settings_arguments
+    parser = Parser(prog="plan-lift cache", description=(
         "Compile a problem's NLP once (C code, the system compiler) so that later runs "
         "load it in milliseconds instead of building it (~1.5 s for Model B)."))
     parser.add_argument("action", choices=("warm", "info", "clear"))

@@ -23,14 +23,16 @@ MAX_SUBJECT_BYTES = 64 * 1024     # a subject is a dozen lines; more is not a su
 
 def read_subject(path: str | os.PathLike) -> Subject:
     path = Path(path)
-    text = _read_text(path, "a subject YAML file", MAX_SUBJECT_BYTES)
+    text = read_text_file(path, "a subject YAML file", MAX_SUBJECT_BYTES)
     try:
         return Subject.from_mapping(load_yaml(text, path), source=str(path))
     except SubjectError as error:
         raise UserError(str(error)) from None
 
 
-def _read_text(path: Path, what: str, max_bytes: int) -> str:
+def read_text_file(path: Path, what: str, max_bytes: int) -> str:
+    """UTF-8 text of a user file, with a clear error for a missing, directory, oversized,
+    binary or undecodable one (`what` names the expected kind of file)."""
     if not path.exists():
         raise UserError(f"{path}: no such file")
     if path.is_dir():

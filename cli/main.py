@@ -58,7 +58,7 @@ SUBCOMMANDS: dict = {
 }
 
 
-class _Parser(argparse.ArgumentParser):
+class Parser(argparse.ArgumentParser):
     """argparse that raises instead of exiting, so main() owns exit codes and output."""
 
     def error(self, message):
@@ -90,7 +90,7 @@ def _weights(text: str):
     return values
 
 
-def _positive_or_zero(text: str) -> int:
+def positive_or_zero(text: str) -> int:
     try:
         value = int(text)
     except ValueError:
@@ -100,7 +100,7 @@ def _positive_or_zero(text: str) -> int:
     return value
 
 
-def _positive(kind):
+def positive(kind):
     def parse(text):
         try:
             value = kind(text)
@@ -128,18 +128,18 @@ def add_settings_arguments(parser) -> None:
     parser.add_argument("--weights", type=_weights, metavar="W1,W2,...",
                         help="torque weights in the study's joint order (Model B: yaw, pitch, "
                              "elbow); default from the subject's joint condition")
-    parser.add_argument("--intervals", type=_positive(int), default=100, metavar="N",
+    parser.add_argument("--intervals", type=positive(int), default=100, metavar="N",
                         help="collocation intervals (N+1 knots); default 100")
-    parser.add_argument("--duration", type=_positive(float), default=2.0, metavar="S",
+    parser.add_argument("--duration", type=positive(float), default=2.0, metavar="S",
                         help="duration of the concentric phase in seconds; default 2")
     parser.add_argument("--scheme", choices=("hermite-simpson", "trapezoidal"),
                         default="hermite-simpson", help="collocation scheme")
-    parser.add_argument("--max-iterations", type=_positive(int), default=3000, metavar="K",
+    parser.add_argument("--max-iterations", type=positive(int), default=3000, metavar="K",
                         help="IPOPT iteration limit (default 3000, the study's)")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="plan-lift", description=(
+    parser = Parser(prog="plan-lift", description=(
         "Plan the safest bench-press technique (bar path, grip) for one lifter. "
         "Commands: " + (", ".join(SUBCOMMANDS) or "none yet") + "."))
     parser.add_argument("subject", help="subject YAML file (see examples/)")
@@ -152,7 +152,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="print plan.json to stdout instead of the summary")
     parser.add_argument("--view", action="store_true",
                         help="then play the plan in a live Meshcat viewer (see plan-lift view)")
-    parser.add_argument("--seconds", type=_positive(float), metavar="S",
+    parser.add_argument("--seconds", type=positive(float), metavar="S",
                         help="with --view: stop serving after S seconds")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     return parser

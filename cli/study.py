@@ -9,9 +9,9 @@ DEFAULT_OUT = "plan-lift-out/study"
 
 
 def build_parser():
-    from .main import _Parser, _positive, _positive_or_zero
-    _positive_int = _positive(int)
-    parser = _Parser(prog="plan-lift study", description=(
+    from .main import Parser, positive, positive_or_zero
+    _positive_int = positive(int)
+    parser = Parser(prog="plan-lift study", description=(
         "Rerun every test of the source study (A1.1-it1 ... B4.1, the two case studies) "
         "and answer its research questions Q1-Q4."))
     parser.add_argument("--only", metavar="IDS",
@@ -19,7 +19,7 @@ def build_parser():
                              "'-': B1 = B1.1-B1.6, A2.1 = its five members, case = both cases)")
     parser.add_argument("--out", metavar="DIR", default=DEFAULT_OUT,
                         help=f"output folder (default {DEFAULT_OUT})")
-    parser.add_argument("--starts", type=_positive_or_zero, default=0, metavar="K",
+    parser.add_argument("--starts", type=positive_or_zero, default=0, metavar="K",
                         help="further initial guesses for the free-grip tests (default 0)")
     parser.add_argument("--inertia", choices=("study", "anatomical"),
                         help="override the study's segment inertias")

@@ -20,7 +20,7 @@ import sys
 import time
 from pathlib import Path
 
-from .files import UserError, _read_text, write_folder
+from .files import UserError, read_text_file, write_folder
 
 SUBJECT_NUMBER_FIELDS = ("body_mass_kg", "upper_arm_m", "forearm_m", "biacromial_m", "hand_m")
 POPULATION_FIELDS = ("name", "body_mass_kg", "upper_arm_m", "forearm_m", "biacromial_m",
@@ -31,10 +31,10 @@ MAX_POPULATION_BYTES = 64 * 1024 * 1024
 # --- population -----------------------------------------------------------------------
 
 def population_parser():
-    from .main import _Parser, _positive
-    parser = _Parser(prog="plan-lift population",
+    from .main import Parser, positive
+    parser = Parser(prog="plan-lift population",
                      description="Draw realistic random lifters (CSV, one subject a row).")
-    parser.add_argument("--n", type=_positive(int), default=1000, help="how many (default 1000)")
+    parser.add_argument("--n", type=positive(int), default=1000, help="how many (default 1000)")
     parser.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
     parser.add_argument("--out", metavar="FILE", help="write here instead of standard output")
     parser.add_argument("--force", action="store_true", help="replace an existing FILE")
@@ -78,7 +78,7 @@ def read_population(path) -> list:
     before any work starts, and names must be unique (they key the results)."""
     from planner.subject import Subject, SubjectError
     path = Path(path)
-    text = _read_text(path, "a population CSV file", MAX_POPULATION_BYTES)
+    text = read_text_file(path, "a population CSV file", MAX_POPULATION_BYTES)
     reader = csv.DictReader(io.StringIO(text))
     if not reader.fieldnames or "name" not in reader.fieldnames:
         raise UserError(f"{path}: expected a header row with a 'name' column and the subject "
@@ -158,13 +158,13 @@ def _format(value):
 # --- sweep ------------------------------------------------------------------------------
 
 def sweep_parser():
-    from .main import _Parser, _positive, add_settings_arguments
-    parser = _Parser(prog="plan-lift sweep", description=(
+    from .main import Parser, positive, add_settings_arguments
+    parser = Parser(prog="plan-lift sweep", description=(
         "Plan every subject of a population CSV; results are appended to DIR/results.csv "
         "as they finish, and a rerun resumes where the last one stopped."))
     parser.add_argument("population", help="CSV with one subject a row (plan-lift population)")
     parser.add_argument("--out", metavar="DIR", required=True, help="results folder")
-    parser.add_argument("--workers", type=_positive(int), default=os.cpu_count() or 1,
+    parser.add_argument("--workers", type=positive(int), default=os.cpu_count() or 1,
                         help="parallel worker processes (default: all cores)")
     parser.add_argument("--executor", choices=("local", "dask"), default="local",
                         help="local processes (default) or Dask distributed")

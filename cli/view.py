@@ -3,11 +3,10 @@ from __future__ import annotations
 
 import json
 import signal
-import sys
 import time
 from pathlib import Path
 
-from .files import UserError, _read_text, write_folder
+from .files import UserError, read_text_file, write_folder
 
 MAX_PLAN_BYTES = 64 * 1024 * 1024
 SEND_TIMEOUT_MS = 5000       # a dead Meshcat server must not hang us
@@ -21,7 +20,7 @@ def read_plan(folder):
         raise UserError(f"{folder}: not a plan-lift output folder")
     path = folder / "plan.json"
     try:
-        data = json.loads(_read_text(path, "a plan.json", MAX_PLAN_BYTES))
+        data = json.loads(read_text_file(path, "a plan.json", MAX_PLAN_BYTES))
         return Plan.from_dict(data)
     except (ValueError, KeyError, TypeError) as error:
         raise UserError(f"{path}: not a plan-lift plan ({error})") from None
@@ -30,11 +29,11 @@ def read_plan(folder):
 # --- view -----------------------------------------------------------------------------
 
 def view_parser():
-    from .main import _Parser, _positive
-    parser = _Parser(prog="plan-lift view", description=(
+    from .main import Parser, positive
+    parser = Parser(prog="plan-lift view", description=(
         "Play a plan in a live Meshcat viewer on 127.0.0.1 until Ctrl-C or --seconds."))
     parser.add_argument("folder", help="an output folder of plan-lift SUBJECT.yaml")
-    parser.add_argument("--seconds", type=_positive(float), metavar="S",
+    parser.add_argument("--seconds", type=positive(float), metavar="S",
                         help="stop serving after S seconds (default: until Ctrl-C)")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     return parser
@@ -85,8 +84,8 @@ def _interrupt(signum, frame):
 # --- compare --------------------------------------------------------------------------
 
 def compare_parser():
-    from .main import _Parser
-    parser = _Parser(prog="plan-lift compare", description=(
+    from .main import Parser
+    parser = Parser(prog="plan-lift compare", description=(
         "Overlay the bar paths and torques of several plans and print their key numbers "
         "side by side."))
     parser.add_argument("folders", nargs="+", help="output folders of plan-lift runs")

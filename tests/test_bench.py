@@ -1,6 +1,5 @@
 """The flat-bench planner: published check values, consistency between models and
 schemes, re-integration of the solution, and the grip / hand-on-bar switches."""
-import math
 
 import numpy as np
 import pytest

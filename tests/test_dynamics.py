@@ -6,7 +6,7 @@ import pytest
 
 import urdf
 from planner.dynamics import UnsupportedModel, model_parameters, topology_of
-from planner.model import ArmModel, dynamics_for
+from planner.model import ArmModel
 from planner.subject import study_subject
 
 CASES = [(m, i) for m in urdf.MODELS for i in urdf.INERTIA_CHOICES]

@@ -10,7 +10,6 @@ import pytest
 import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-from cli import files
 from cli.files import UserError, read_subject
 from cli.main import EXIT_OK, EXIT_SOLVER_FAILED, main
 from planner.subject import Subject, SubjectError

@@ -1,5 +1,3 @@
-import io
-import math
 
 import numpy as np
 import pinocchio as pin

@@ -115,7 +115,7 @@ def generate_urdf(subject, model: str = "B", inertia: str = "study") -> str:
     """URDF text of `subject`'s arm for `model` with the chosen inertia convention."""
     arm = layout(model)
     numbers = segment_numbers(subject, model)
-    lines = [f'<?xml version="1.0"?>',
+    lines = ['<?xml version="1.0"?>',
              f'<robot name={quoteattr(f"{subject.name}-model-{model}-{inertia}")}>',
              '  <link name="torso"/>']
     if model == "B":
