@@ -8,6 +8,7 @@ Exit codes: 0 success, 1 the solver failed, 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 
@@ -17,45 +18,23 @@ EXIT_OK, EXIT_SOLVER_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_OUT = "plan-lift-out"
 
 
-def _study(argv) -> int:
-    from . import study
-    return study.run(argv)
-
-
-def _sweep(argv) -> int:
-    from . import sweep
-    return sweep.run_sweep(argv)
-
-
-def _population(argv) -> int:
-    from . import sweep
-    return sweep.run_population(argv)
-
-
-def _cache(argv) -> int:
-    from . import cache
-    return cache.run(argv)
-
-
-def _view(argv) -> int:
-    from . import view
-    return view.run_view(argv)
-
-
-def _compare(argv) -> int:
-    from . import view
-    return view.run_compare(argv)
-
-
-# name -> (one-line help, function(argv) -> exit code)
+# name -> (one-line help, "module:function" taking argv and returning the exit code).
+# Modules are imported only when their command runs, so `plan-lift SUBJECT.yaml` stays lean.
 SUBCOMMANDS: dict = {
-    "study": ("rerun the source study's tests and answer its questions Q1-Q4", _study),
-    "sweep": ("plan every subject of a population CSV, resumable, local or on Dask", _sweep),
-    "population": ("draw realistic random subjects as CSV", _population),
-    "cache": ("compile NLPs once so later runs start fast (warm | info | clear)", _cache),
-    "view": ("play a plan in a live Meshcat viewer", _view),
-    "compare": ("overlay several plans and print their numbers side by side", _compare),
+    "study": ("rerun the source study's tests and answer its questions Q1-Q4", "study:run"),
+    "sweep": ("plan every subject of a population CSV, resumable, local or on Dask",
+              "sweep:run_sweep"),
+    "population": ("draw realistic random subjects as CSV", "sweep:run_population"),
+    "cache": ("compile NLPs once so later runs start fast (warm | info | clear)", "cache:run"),
+    "view": ("play a plan in a live Meshcat viewer", "view:run_view"),
+    "compare": ("overlay several plans and print their numbers side by side",
+                "view:run_compare"),
 }
+
+
+def _run_subcommand(name: str, argv) -> int:
+    module, function = SUBCOMMANDS[name][1].split(":")
+    return getattr(importlib.import_module(f"cli.{module}"), function)(argv)
 
 
 class Parser(argparse.ArgumentParser):
@@ -139,9 +118,11 @@ def add_settings_arguments(parser) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="plan-lift", description=(
-        "Plan the safest bench-press technique (bar path, grip) for one lifter. "
-        "Commands: " + (", ".join(SUBCOMMANDS) or "none yet") + "."))
+    parser = Parser(prog="plan-lift", formatter_class=argparse.RawDescriptionHelpFormatter,
+                    description="Plan the safest bench-press technique (bar path, grip) for "
+                                "one lifter.",
+                    epilog="other commands (plan-lift COMMAND --help):\n" + "\n".join(
+                        f"  {name:<11} {text}" for name, (text, _) in SUBCOMMANDS.items()))
     parser.add_argument("subject", help="subject YAML file (see examples/)")
     add_settings_arguments(parser)
     parser.add_argument("--out", metavar="DIR",
@@ -244,7 +225,7 @@ def main(argv=None) -> int:
     debug = "--debug" in argv
     try:
         if argv and argv[0] in SUBCOMMANDS:
-            return SUBCOMMANDS[argv[0]][1](argv[1:])
+            return _run_subcommand(argv[0], argv[1:])
         if not argv or argv[0] in ("-h", "--help"):
             if argv:
                 build_parser().print_help()
