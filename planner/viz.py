@@ -299,21 +299,43 @@ def plan_title(plan) -> str:
             f"of shoulder width, bar path {plan.path_shape} ({plan.path_deviation_cm:.1f} cm)")
 
 
+SERVER_START_TIMEOUT_S = 20.0
+
+
 class LiveViewer:
     """A Meshcat server on 127.0.0.1 showing the scene; always stop() it.
 
     meshcat 0.3.2 traps avoided: no Visualizer.wait() (the next command would block
-    forever), no Visualizer.close() (it raises); the server runs in its own session, so
-    it is terminated here explicitly, including on signals (see cli/view.py)."""
+    forever) and no Visualizer.close() (it raises). We start the server ourselves so that
+    it dies with us even when we are killed outright (Linux: PR_SET_PDEATHSIG), its output
+    goes to a file (a full pipe would block it), and its start-up has a deadline."""
 
     def __init__(self):
+        import subprocess
+        import tempfile
+        import time
         import meshcat
+        self._log = tempfile.NamedTemporaryFile(prefix="plan-lift-meshcat-", suffix=".log")
+        self._server = subprocess.Popen(
+            [sys.executable, "-u", "-m", "meshcat.servers.zmqserver"], stdout=self._log,
+            stderr=subprocess.DEVNULL, stdin=subprocess.DEVNULL, preexec_fn=_die_with_parent)
+        deadline = time.monotonic() + SERVER_START_TIMEOUT_S
+        urls = {}
+        while len(urls) < 2:
+            if self._server.poll() is not None or time.monotonic() > deadline:
+                self.stop()
+                raise VizError("the Meshcat server did not start")
+            time.sleep(0.05)
+            with open(self._log.name, encoding="utf-8", errors="replace") as f:
+                for line in f:
+                    key, _, value = line.strip().partition("=")
+                    if key in ("zmq_url", "web_url"):
+                        urls[key] = value
         import contextlib
         import io
         with contextlib.redirect_stdout(io.StringIO()):     # meshcat prints its URL itself
-            self.visualizer = meshcat.Visualizer()
-        self.url = self.visualizer.url()
-        self._server = self.visualizer.window.server_proc
+            self.visualizer = meshcat.Visualizer(zmq_url=urls["zmq_url"])
+        self.url = urls["web_url"]
 
     def show(self, commands) -> None:
         for command in commands:
@@ -321,11 +343,21 @@ class LiveViewer:
 
     def stop(self) -> None:
         server, self._server = self._server, None
-        if server is None or server.poll() is not None:
-            return
-        server.terminate()
-        try:
-            server.wait(timeout=3)
-        except Exception:
-            server.kill()
-            server.wait(timeout=3)
+        if server is not None and server.poll() is None:
+            server.terminate()
+            try:
+                server.wait(timeout=3)
+            except Exception:
+                server.kill()
+                server.wait(timeout=3)
+        self._log.close()
+
+
+def _die_with_parent():
+    """In the server's process: ask Linux to send SIGTERM when plan-lift dies."""
+    try:
+        import ctypes
+        import signal
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)   # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass                            # elsewhere: stop() on exit and on signals still holds

@@ -78,3 +78,23 @@ def test_compare_prints_side_by_side_and_draws(planned, tmp_path, capsys):
     assert (out / "compare_paths.png").stat().st_size > 20_000
     assert (out / "compare_torques.png").stat().st_size > 20_000
     assert main(["compare", str(planned)]) == EXIT_BAD_INPUT
+
+
+def test_viewer_server_dies_with_a_killed_plan_lift(planned):
+    import os
+    import signal
+    import sys
+    import time
+    from tests.conftest import REPO
+    process = subprocess.Popen([sys.executable, "-m", "cli", "view", str(planned)], cwd=REPO,
+                               stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    assert "http://127.0.0.1:" in process.stdout.readline()
+    os.kill(process.pid, signal.SIGKILL)
+    process.wait()
+    for _ in range(50):
+        if subprocess.run(["pgrep", "-f", "meshcat.servers.zmqserver"],
+                          capture_output=True).stdout == b"":
+            break
+        time.sleep(0.1)
+    else:
+        pytest.fail("the Meshcat server outlived a killed plan-lift view")
