@@ -45,15 +45,14 @@ def run(argv) -> int:
 
 def _warm(args) -> int:
     from planner import solver_cache
-    from planner.bench import BenchProblem, bench_problem
+    from planner.bench import BenchProblem, bench_problem, problem_shape
     from planner.model import ArmModel, dynamics_for
     from planner.subject import study_subject
     from .main import settings_from_args
     settings = settings_from_args(args)
     arm = ArmModel.build(study_subject(), settings.model, settings.inertia)
-    key = (arm.dynamics.topology, arm.layout.planar, settings.intervals, settings.scheme,
-           settings.dynamics_form, settings.max_iterations)
-    existing = solver_cache.library_path(solver_cache.problem_key(key), args.optimize)
+    existing = solver_cache.library_path(solver_cache.problem_key(problem_shape(arm, settings)),
+                                         args.optimize)
     if existing.exists():
         print(f"already compiled: {existing}")
         return 0

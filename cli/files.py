@@ -102,6 +102,23 @@ def _csv_bytes(header, rows) -> bytes:
     return buffer.getvalue().encode()
 
 
+def check_output_folder(out_dir, force: bool) -> Path:
+    """Refuse, before any work, an output folder that exists (without force) or a file."""
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise UserError(f"{out_dir}: exists and is not a folder")
+    if out_dir.exists() and not force:
+        raise UserError(f"{out_dir}: output folder exists; use --force to replace it "
+                        "or --out to choose another")
+    return out_dir
+
+
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_folder(out_dir: str | os.PathLike, files: dict, force: bool = False) -> Path:
     """Write `files` into `out_dir` all at once.
 
@@ -109,15 +126,11 @@ def write_folder(out_dir: str | os.PathLike, files: dict, force: bool = False) -
     place only when complete, so an interrupted run leaves no half-written output and
     an existing folder is replaced (with `force`) only by a complete one.
     """
-    out_dir = Path(out_dir)
-    if out_dir.exists() and not force:
-        raise UserError(f"{out_dir}: output folder exists; use --force to replace it "
-                        "or --out to choose another")
-    if out_dir.exists() and not out_dir.is_dir():
-        raise UserError(f"{out_dir}: exists and is not a folder")
+    out_dir = check_output_folder(out_dir, force)
     out_dir.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{out_dir.name}.", dir=out_dir.parent))
     try:
+        os.chmod(staging, 0o777 & ~_umask())       # mkdtemp makes it private (0700)
         for name, data in files.items():
             (staging / name).write_bytes(data)
         if out_dir.exists():

@@ -12,7 +12,7 @@ import importlib
 import json
 import sys
 
-from .files import UserError, plan_files, read_subject, write_folder
+from .files import UserError, check_output_folder, plan_files, read_subject, write_folder
 
 EXIT_OK, EXIT_SOLVER_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 DEFAULT_OUT = "plan-lift-out"
@@ -154,6 +154,7 @@ def run_plan(argv) -> int:
 
     subject = read_subject(args.subject)
     out_dir = args.out or f"{DEFAULT_OUT}/{subject.name}"
+    check_output_folder(out_dir, args.force)          # before the work, not after
     try:
         result = make_plan(subject, settings_from_args(args))
     except PlanningError as error:
@@ -172,7 +173,7 @@ def run_plan(argv) -> int:
         print(summary(result, written, len(figures)))
     if args.view:
         from .view import serve
-        return serve(result, args.seconds)
+        return serve(result, args.seconds, stream=sys.stderr if args.json else sys.stdout)
     return EXIT_OK
 
 

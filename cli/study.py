@@ -3,7 +3,9 @@ from __future__ import annotations
 
 import json
 
-from .files import UserError, write_folder
+from planner.study_report import efforts_text
+
+from .files import UserError, check_output_folder, write_folder
 
 DEFAULT_OUT = "plan-lift-out/study"
 
@@ -42,13 +44,9 @@ def _row(result) -> str:
     if result.starts:
         best = f"  best of {len(result.starts) + 1}: {result.best.objective:.4f}"
     flag = " at-bound" if p.bound_flags else ""
-    return (f"{result.test.id:<15} {p.model:<3} {_efforts(p):<22} {yaw:>13} "
+    return (f"{result.test.id:<15} {p.model:<3} {efforts_text(p, ' '):<22} {yaw:>13} "
             f"{p.grip_width_pct:7.1f} {p.path_deviation_cm:6.2f} {p.path_shape:<9} "
             f"{p.solver['iterations']:4d} {p.solver['solve_s']:6.2f} {p.status}{flag}{best}")
-
-
-def _efforts(p) -> str:
-    return " ".join(f"{v:.2f}" for v in p.effort_Nms.values())
 
 
 HEADER = (f"{'test':<15} {'mdl':<3} {'effort N·m·s':<22} {'yaw0/yawN deg':>13} {'grip %':>7} "
@@ -69,12 +67,14 @@ def run(argv) -> int:
         tests = study.select_tests(tests, selectors)
     except KeyError as error:
         raise UserError(f"--only: {error.args[0]}") from None
-    from pathlib import Path
-    if Path(args.out).exists() and not args.force:    # fail before the work, not after
-        raise UserError(f"{args.out}: output folder exists; use --force to replace it")
+    check_output_folder(args.out, args.force)          # before the work, not after
     print(HEADER, flush=True)
-    results, total_s = study.run_study(tests, args.starts,
-                                       on_result=lambda r: print(_row(r), flush=True))
+    from planner.bench import PlanningError
+    try:
+        results, total_s = study.run_study(tests, args.starts,
+                                           on_result=lambda r: print(_row(r), flush=True))
+    except PlanningError as error:
+        raise UserError(f"plan-lift study: {error}") from None
     figures = {} if args.no_figures else {name: png_bytes(fig)
                                           for name, fig in study_figures(results).items()}
     files = {"study.json": (json.dumps(study_json(results, total_s, args.starts), indent=1)

@@ -130,10 +130,10 @@ class ResultsFile:
             data = data[:data.rfind(b"\n") + 1]
             with open(self.path, "r+b") as f:
                 f.truncate(len(data))
-        rows = list(csv.DictReader(io.StringIO(data.decode("utf-8"))))
-        if rows and list(rows[0]) != self.fields:
+        reader = csv.DictReader(io.StringIO(data.decode("utf-8")))
+        if reader.fieldnames is not None and list(reader.fieldnames) != self.fields:
             raise UserError(f"{self.path}: its columns differ from this sweep's; use another --out")
-        return {row["name"] for row in rows}
+        return {row["name"] for row in reader}
 
     def append(self, row: dict) -> None:
         buffer = io.StringIO()
@@ -251,6 +251,8 @@ def _prepare_folder(out: Path, settings, population) -> None:
         if previous.get("settings") != record["settings"]:
             raise UserError(f"{out}: holds a sweep with other settings; use another --out")
         return
+    if out.exists() and not out.is_dir():
+        raise UserError(f"{out}: exists and is not a folder")
     if out.exists() and any(out.iterdir()):
         raise UserError(f"{out}: exists and is not a sweep folder; use another --out")
     if out.exists():

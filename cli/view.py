@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import signal
+import sys
 import time
 from pathlib import Path
 
@@ -47,14 +48,19 @@ def run_view(argv) -> int:
     return serve(plan, args.seconds)
 
 
-def serve(plan, seconds=None) -> int:
+def serve(plan, seconds=None, stream=None) -> int:
     """Show the plan on a looping animation; stop the server on exit and on signals."""
     import zmq
-    from planner.viz import LiveViewer, plan_scene
+    from planner.viz import LiveViewer, VizError, plan_scene
+    stream = stream or sys.stdout
     commands = plan_scene(plan)
-    viewer = LiveViewer()
     previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGHUP)}
+    viewer = None
     try:
+        try:
+            viewer = LiveViewer()
+        except VizError as error:
+            raise UserError(str(error)) from None
         socket = viewer.visualizer.window.zmq_socket
         socket.setsockopt(zmq.RCVTIMEO, SEND_TIMEOUT_MS)
         socket.setsockopt(zmq.SNDTIMEO, SEND_TIMEOUT_MS)
@@ -63,17 +69,19 @@ def serve(plan, seconds=None) -> int:
         except zmq.ZMQError as error:
             raise UserError(f"the Meshcat server did not answer ({error})") from None
         until = "Ctrl-C to stop" if seconds is None else f"for {seconds:g} s, Ctrl-C to stop"
-        print(f"plan-lift view: open {viewer.url} ({until})", flush=True)
+        print(f"plan-lift view: open {viewer.url} ({until}; server pid {viewer.server_pid})",
+              file=stream, flush=True)
         deadline = None if seconds is None else time.monotonic() + seconds
         while deadline is None or time.monotonic() < deadline:
             time.sleep(0.1)
     except KeyboardInterrupt:
         pass
     finally:
-        viewer.stop()
+        if viewer is not None:
+            viewer.stop()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
-    print("plan-lift view: stopped the viewer", flush=True)
+    print("plan-lift view: stopped the viewer", file=stream, flush=True)
     return 0
 
 

@@ -31,6 +31,7 @@ PROTECTED_WEIGHT = {"planar": 10.0, "spatial": 5.0}
 PART_JOINTS = {"shoulder": ("shoulder_yaw", "shoulder_pitch"), "elbow": ("elbow",)}
 HAND_ON_BAR = ("soft", "exact")
 MIN_INTERVALS, MAX_INTERVALS = 2, 2000
+CONSTRAINT_TOLERANCE = 1e-5      # m, N·m, rad: beyond this a plan is marked failed
 MAX_DURATION_S = 60.0
 
 
@@ -106,7 +107,7 @@ class BenchProblem:
             ocp.add_constraint("hand on bar", {k: ocp.hand(k)[1] - ocp.hand(0)[1]
                                                for k in range(1, N + 1)}, unit="m")
         self.key = solver_cache.problem_key((dynamics.topology, planar, intervals, scheme, form,
-                                             max_iterations))
+                                             max_iterations))   # = problem_shape(...)
         start = time.perf_counter()
         loaded = solver_cache.load(self.key, ocp.ipopt_options) if use_cache else None
         if loaded:
@@ -137,8 +138,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     model_build_s = time.perf_counter() - t0
     _check_settings(settings, arm)
     t0 = time.perf_counter()
-    problem = bench_problem(arm.dynamics.topology, arm.layout.planar, settings.intervals,
-                            settings.scheme, settings.dynamics_form, settings.max_iterations)
+    problem = bench_problem(*problem_shape(arm, settings))
     nlp_build_s = time.perf_counter() - t0
     weights = settings.weights or default_weights(subject, arm)
     start_yaw = resolve_start_yaw(arm, settings)
@@ -152,6 +152,17 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     return _to_plan(arm, settings, weights, solution, problem, timings, start_yaw)
 
 
+def has_free_start_yaw(settings: PlanSettings) -> bool:
+    """Whether the start yaw (the grip) is a decision: only then do yaw guesses differ."""
+    return settings.model == "B" and settings.grip == "free" and settings.start_yaw_rad is None
+
+
+def problem_shape(arm: ArmModel, settings: PlanSettings) -> tuple:
+    """Everything that makes one NLP differ from another (the rest are parameters)."""
+    return (arm.dynamics.topology, arm.layout.planar, settings.intervals, settings.scheme,
+            settings.dynamics_form, settings.max_iterations)
+
+
 def start_yaw_guesses(k: int) -> list[float]:
     """K yaw guesses spread evenly inside the yaw range (0, 90 deg), for multi-start."""
     return [math.radians(90.0 * (i + 1) / (k + 1)) for i in range(k)]
@@ -162,8 +173,7 @@ def plan_until_solved(subject, settings: PlanSettings = PlanSettings(),
     """The study's initial guess first; if that plan fails, further yaw guesses until
     one is solved. Returns the first solved plan, or the last failed one."""
     result = plan(subject, settings)
-    free_yaw = settings.model == "B" and settings.grip == "free" and settings.start_yaw_rad is None
-    if result.status == "solved" or not free_yaw:
+    if result.status == "solved" or not has_free_start_yaw(settings):
         return result
     for guess in start_yaw_guesses(extra_starts):
         result = plan(subject, replace(settings, yaw_guess_rad=guess))
@@ -321,7 +331,8 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
     gaps = report.resimulation_errors(arm, solution.x, solution.u, dt)
     tau = arm.to_study(solution.u)
     gap_tolerance = problem.ocp.transcription.resimulation_tolerance
-    warnings = _plan_warnings(solution, errors, gaps, gap_tolerance)
+    violations = problem.ocp.violations(solution, dt)
+    warnings = _plan_warnings(solution, errors, gaps, gap_tolerance, violations)
     return report.Plan(
         subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
         settings=settings.to_dict(), joints=joints,
@@ -336,7 +347,7 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         path_bows_towards=report.path_bows_towards(hand),
         skeleton_m=arm.skeleton(q), urdf_text=arm.urdf_text,
         collocation_errors=errors, resimulation_errors=gaps, resimulation_tolerance=gap_tolerance,
-        violations=problem.ocp.violations(solution, dt), objective=solution.objective, cost_terms=solution.cost_terms,
+        violations=violations, objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
                 "iterations": solution.iterations, "solve_s": solution.solve_s,
                 "time_split_s": solution.time_split_s, **timings},
@@ -344,9 +355,15 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None))
 
 
-def _plan_warnings(solution, collocation_errors, resimulation_gaps, gap_tolerance) -> list:
-    """Reasons the plan must not be read as a solution."""
+def _plan_warnings(solution, collocation_errors, resimulation_gaps, gap_tolerance,
+                   violations) -> list:
+    """Reasons the plan must not be read as a solution. IPOPT's 'acceptable' level can
+    leave constraints off by up to 1e-2, so the constraints are checked here as well."""
+    from .plan import describe_violation
     warnings = []
+    worst = [v for v in violations if v[2] > CONSTRAINT_TOLERANCE]
+    if worst:
+        warnings.append("constraint violated: " + describe_violation(*worst[0]))
     if not solution.success:
         warnings.append(f"IPOPT did not converge: {solution.status}")
     if np.max(collocation_errors) > report.COLLOCATION_TOLERANCE:

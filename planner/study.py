@@ -11,8 +11,8 @@ import math
 import time
 from dataclasses import dataclass, field, replace
 
-from .bench import PlanSettings, plan, start_yaw_guesses
-from .subject import STUDY_UPPER_ARM_SD_M, Subject, study_subject
+from .bench import PlanSettings, has_free_start_yaw, plan, start_yaw_guesses
+from .subject import STUDY_UPPER_ARM_M, STUDY_UPPER_ARM_SD_M, Subject, study_subject
 
 SWEEP_SD = (-2, -1, 0, 1, 2)
 NARROW_YAW_RAD = 0.0
@@ -31,7 +31,7 @@ class StudyTest:
 
     @property
     def free_start_yaw(self) -> bool:
-        return self.settings.model == "B" and self.grip == "free"
+        return has_free_start_yaw(self.settings)
 
 
 def study_wide_yaw(subject: Subject) -> float:
@@ -41,7 +41,7 @@ def study_wide_yaw(subject: Subject) -> float:
 
 
 def _sweep_subject(sd: int) -> Subject:
-    return study_subject(upper_arm_m=round(0.3012 + sd * STUDY_UPPER_ARM_SD_M, 10))
+    return study_subject(upper_arm_m=round(STUDY_UPPER_ARM_M + sd * STUDY_UPPER_ARM_SD_M, 10))
 
 
 def _sweep_id(group: str, sd: int) -> str:
@@ -148,9 +148,20 @@ class StudyResult:
     starts: list = field(default_factory=list)   # (yaw guess rad, Plan) of further starts
 
     @property
+    def all_plans(self) -> list:
+        return [self.plan] + [p for _, p in self.starts]
+
+    @property
     def best(self):
-        candidates = [self.plan] + [p for _, p in self.starts if p.status == "solved"]
-        return min(candidates, key=lambda p: p.objective)
+        """The solved plan with the lowest objective (the study's guess's if none solved)."""
+        solved = [p for p in self.all_plans if p.status == "solved"]
+        return min(solved, key=lambda p: p.objective) if solved else self.plan
+
+    @property
+    def objective_spread(self) -> float:
+        """Range of the objective over the solved starts (0 when fewer than two)."""
+        values = [p.objective for p in self.all_plans if p.status == "solved"]
+        return max(values) - min(values) if len(values) > 1 else 0.0
 
 
 def run_study(tests, starts: int = 0, on_result=None) -> tuple[list[StudyResult], float]:

@@ -40,12 +40,11 @@ def study_entry(result) -> dict:
         best = result.best
         entry["starts"] = [{"yaw_guess_deg": float(np.degrees(g)), **_start_summary(sp)}
                            for g, sp in [(0.0, p)] + result.starts]
-        objectives = [s["objective"] for s in entry["starts"]]
-        entry["objectives_all_starts"] = objectives
+        entry["objectives_all_starts"] = [s["objective"] for s in entry["starts"]]
+        solved_grips = [s["grip_width_pct"] for s in entry["starts"] if s["status"] == "solved"]
         entry["best_start"] = {**_start_summary(best),
-                               "objective_spread": max(objectives) - min(objectives),
-                               "grip_pct_spread": _spread([s["grip_width_pct"]
-                                                           for s in entry["starts"]]),
+                               "objective_spread": result.objective_spread,
+                               "grip_pct_spread": _spread(solved_grips) if solved_grips else 0.0,
                                "effort_Nms": best.effort_Nms}
     return entry
 
@@ -115,8 +114,8 @@ def study_figures(results) -> dict:
 
 # --- report.md ----------------------------------------------------------------------
 
-def _efforts(p) -> str:
-    return ", ".join(f"{v:.2f}" for v in p.effort_Nms.values())
+def efforts_text(p, separator: str = ", ") -> str:
+    return separator.join(f"{v:.2f}" for v in p.effort_Nms.values())
 
 
 def _table(results) -> list:
@@ -128,7 +127,7 @@ def _table(results) -> list:
         yaw = "-" if p.yaw_start_deg is None else f"{p.yaw_start_deg:.1f} / {p.yaw_end_deg:.1f}"
         flag = "; ".join(([f"FAILED: {w}" for w in p.warnings]) + list(p.bound_flags))
         lines.append(f"| {r.test.id} | {', '.join(f'{w:g}' for w in p.weights.values())} "
-                     f"| {_efforts(p)} | {yaw} | {p.grip_width_pct:.1f} ({p.grip_width_cm:.1f}) "
+                     f"| {efforts_text(p)} | {yaw} | {p.grip_width_pct:.1f} ({p.grip_width_cm:.1f}) "
                      f"| {p.path_deviation_cm:.2f} | {p.path_shape}, towards the "
                      f"{p.path_bows_towards} | {flag} |")
     return lines
@@ -209,26 +208,23 @@ def _grip_answer(groups) -> list:
     return lines
 
 
-def _objective_spread(result) -> float:
-    objectives = [result.plan.objective] + [p.objective for _, p in result.starts]
-    return max(objectives) - min(objectives)
-
-
 def _multistart_section(results) -> list:
     multi = [r for r in results if r.starts]
     if not multi:
         return ["No further starts were run (use `--starts K`)."]
-    lines = ["| test | starts | objectives (study's guess first) | best | grip % of best "
-             "| spread of objective | at a bound |", "|---|---|---|---|---|---|---|"]
+    lines = ["| test | starts (solved) | objectives (study's guess first; x = failed) | best "
+             "| grip % of best | spread of objective (solved) | at a bound |",
+             "|---|---|---|---|---|---|---|"]
     for r in multi:
-        objectives = [r.plan.objective] + [p.objective for _, p in r.starts]
-        grips = [r.plan.grip_width_pct] + [p.grip_width_pct for _, p in r.starts]
-        bounded = sum(bool(p.bound_flags) for p in [r.plan] + [p for _, p in r.starts])
-        lines.append(f"| {r.test.id} | {len(objectives)} | "
-                     f"{', '.join(f'{o:.4f}' for o in objectives)} | {r.best.objective:.4f} | "
-                     f"{r.best.grip_width_pct:.1f} | {max(objectives) - min(objectives):.2e} "
-                     f"(grip {max(grips) - min(grips):.2f} %) | {bounded} |")
-    differing = [r.test.id for r in multi if _objective_spread(r) > 1e-4 * abs(r.plan.objective)]
+        plans = r.all_plans
+        solved = [p for p in plans if p.status == "solved"]
+        shown = ", ".join(f"{p.objective:.4f}" + ("" if p.status == "solved" else " x")
+                          for p in plans)
+        bounded = sum(bool(p.bound_flags) for p in plans)
+        lines.append(f"| {r.test.id} | {len(plans)} ({len(solved)}) | {shown} | "
+                     f"{r.best.objective:.4f} | {r.best.grip_width_pct:.1f} | "
+                     f"{r.objective_spread:.2e} | {bounded} |")
+    differing = [r.test.id for r in multi if r.objective_spread > 1e-4 * abs(r.plan.objective)]
     lines.append("")
     lines.append("Tests whose starts reached different optima: "
                  + (", ".join(differing) if differing else "none (every start reached the "

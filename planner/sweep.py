@@ -67,16 +67,17 @@ def run_dask(subjects, settings: PlanSettings, on_row, scheduler: str | None = N
         from distributed import Client, LocalCluster, as_completed as dask_completed
     except ImportError:
         raise PlanningError("the dask executor needs Dask: pip install 'plan-lift[cluster]'") from None
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-    client = Client(cluster if cluster is not None else scheduler)
+    cluster = client = None
     try:
+        if scheduler is None:
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None)
+        client = Client(cluster if cluster is not None else scheduler)
         futures = [client.submit(plan_row, subject, settings, pure=False) for subject in subjects]
         for future in dask_completed(futures):
             on_row(future.result())
     finally:
-        client.close()
+        if client is not None:
+            client.close()
         if cluster is not None:
             cluster.close()

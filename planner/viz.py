@@ -336,6 +336,7 @@ class LiveViewer:
         with contextlib.redirect_stdout(io.StringIO()):     # meshcat prints its URL itself
             self.visualizer = meshcat.Visualizer(zmq_url=urls["zmq_url"])
         self.url = urls["web_url"]
+        self.server_pid = self._server.pid
 
     def show(self, commands) -> None:
         for command in commands:

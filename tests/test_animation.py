@@ -1,7 +1,12 @@
 """The animation in a real browser, the live viewer, and plan comparison."""
+import os
+import re
 import shutil
+import signal
 import subprocess
+import sys
 import tempfile
+import time
 
 import numpy as np
 import pytest
@@ -52,12 +57,28 @@ def test_animation_plays_in_chromium(planned, tmp_path):
     assert changed > 1000, f"only {changed} pixels changed: the animation does not play"
 
 
+def _server_pid(line: str) -> int:
+    return int(re.search(r"server pid (\d+)", line).group(1))
+
+
+def _gone(pid: int, wait_s: float = 5.0) -> bool:
+    """The process has exited (a zombie awaiting its reaper counts as exited)."""
+    for _ in range(int(wait_s / 0.1)):
+        try:
+            with open(f"/proc/{pid}/stat") as f:
+                if f.read().rsplit(")", 1)[1].split()[0] in ("Z", "X"):
+                    return True
+        except FileNotFoundError:
+            return True
+        time.sleep(0.1)
+    return False
+
+
 def test_view_serves_and_stops(planned, capsys):
     assert main(["view", str(planned), "--seconds", "1"]) == EXIT_OK
     out = capsys.readouterr().out
     assert "http://127.0.0.1:" in out and "stopped the viewer" in out
-    leftover = subprocess.run(["pgrep", "-f", "meshcat.servers.zmqserver"], capture_output=True)
-    assert leftover.stdout == b""
+    assert _gone(_server_pid(out))
 
 
 def test_view_refuses_a_folder_without_a_plan(tmp_path, capsys):
@@ -81,20 +102,11 @@ def test_compare_prints_side_by_side_and_draws(planned, tmp_path, capsys):
 
 
 def test_viewer_server_dies_with_a_killed_plan_lift(planned):
-    import os
-    import signal
-    import sys
-    import time
     from tests.conftest import REPO
     process = subprocess.Popen([sys.executable, "-m", "cli", "view", str(planned)], cwd=REPO,
                                stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    assert "http://127.0.0.1:" in process.stdout.readline()
+    line = process.stdout.readline()
+    assert "http://127.0.0.1:" in line
     os.kill(process.pid, signal.SIGKILL)
     process.wait()
-    for _ in range(50):
-        if subprocess.run(["pgrep", "-f", "meshcat.servers.zmqserver"],
-                          capture_output=True).stdout == b"":
-            break
-        time.sleep(0.1)
-    else:
-        pytest.fail("the Meshcat server outlived a killed plan-lift view")
+    assert _gone(_server_pid(line)), "the Meshcat server outlived a killed plan-lift view"

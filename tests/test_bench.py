@@ -165,7 +165,11 @@ def test_straight_path_term_straightens_the_path(average, b11):
 def test_free_start_yaw_is_a_decision(case_elbow):
     assert case_elbow.settings["grip"] == "free"
     assert case_elbow.weights == {"shoulder_yaw": 1.0, "shoulder_pitch": 1.0, "elbow": 5.0}
-    assert 0.0 <= case_elbow.yaw_start_deg <= 90.0
+    assert case_elbow.yaw_start_deg > 1.0      # moved away from the study's guess (0)
+    fixed = plan(study_subject(name="case-elbow", body_mass_kg=62.7, upper_arm_m=0.27,
+                               forearm_m=0.22, biacromial_m=0.35, elbow="injury"),
+                 PlanSettings(start_yaw_rad=0.0))
+    assert case_elbow.objective < fixed.objective   # the free grip is worth something
     lateral = abs(case_elbow.hand_path_m[0, 1])
     assert case_elbow.grip_width_cm == pytest.approx(100 * (0.35 + 2 * lateral))
 
@@ -198,3 +202,14 @@ def test_path_deviation_and_shape():
     assert path_bows_towards(bowed) == "head"
     bowed[:, 0] += 0.1 * np.sin(np.pi * z / 0.3)
     assert path_bows_towards(bowed) == "feet"
+
+
+def test_a_violated_constraint_fails_the_plan():
+    """IPOPT's 'acceptable' level may leave constraints off; the plan checks them itself."""
+    from types import SimpleNamespace
+    solution = SimpleNamespace(success=True, status="Solved_To_Acceptable_Level")
+    ok = bench._plan_warnings(solution, np.zeros(3), np.zeros(3), 1e-3, [])
+    assert ok == []
+    bad = bench._plan_warnings(solution, np.zeros(3), np.zeros(3), 1e-3,
+                               [("hand on bar", 0.84, 0.031, "m")])
+    assert bad == ["constraint violated: hand on bar at t=0.84 s, 3.1 cm"]

@@ -120,7 +120,8 @@ def test_multistart_reports_every_start(tmp_path):
     from planner.study_report import study_entry
     entry = study_entry(result)
     assert len(entry["objectives_all_starts"]) == 3 and entry["starts"][0]["yaw_guess_deg"] == 0.0
-    assert entry["best_start"]["objective"] == min(entry["objectives_all_starts"])
+    solved = [s["objective"] for s in entry["starts"] if s["status"] == "solved"]
+    assert entry["best_start"]["objective"] == min(solved)
     assert [round(s["yaw_guess_deg"]) for s in entry["starts"]] == [0, 30, 60]
 
 
@@ -139,3 +140,14 @@ def test_flags_override_the_study_settings():
     assert all(t.settings.inertia == "anatomical" and t.settings.hand_on_bar == "exact"
                for t in tests)
     assert tests[0].settings.model == "A3"          # everything else unchanged
+
+
+def test_best_start_ignores_failed_starts():
+    from types import SimpleNamespace
+    failed = SimpleNamespace(status="failed", objective=1.0)
+    solved = SimpleNamespace(status="solved", objective=5.0)
+    better = SimpleNamespace(status="solved", objective=4.0)
+    result = study.StudyResult(test=None, plan=failed, starts=[(0.3, solved), (0.6, better)])
+    assert result.best is better and result.objective_spread == pytest.approx(1.0)
+    alone = study.StudyResult(test=None, plan=failed, starts=[])
+    assert alone.best is failed and alone.objective_spread == 0.0

@@ -56,8 +56,9 @@ def test_masses_and_inertias(model, inertia):
         assert np.all(I > 0) and I[1] > rod          # a solid cylinder: no axis without inertia
     if model == "A3":
         assert bodies["wrist"].mass == pytest.approx(0.008065 * 67.8)
-    else:
-        assert len(bodies) == len(urdf.layout(model).joints)   # no hand mass
+    total = sum(b.mass for b in bodies.values())
+    hand = 0.008065 * 67.8 if model == "A3" else 0.0        # Models A and B carry no hand mass
+    assert total == pytest.approx((0.030695 + 0.017035) * 67.8 + hand)
 
 
 def test_hand_frame_at_end_of_chain():
