@@ -85,15 +85,19 @@ class ArmModel:
     def _data(self) -> pin.Data:
         return self.pin_model.createData()
 
-    def hand_positions(self, q_chain: np.ndarray) -> np.ndarray:
-        """Hand position (m) at each row of q (chain order), by Pinocchio."""
+    def frame_placements(self, q_chain: np.ndarray, frame: str) -> np.ndarray:
+        """(knots, 4, 4) world placement of a frame at each row of q (chain order)."""
         data = self._data
-        frame = self.pin_model.getFrameId("hand")
+        frame_id = self.pin_model.getFrameId(frame)
         out = []
         for q in np.atleast_2d(q_chain):
             pin.framesForwardKinematics(self.pin_model, data, q)
-            out.append(np.array(data.oMf[frame].translation))
+            out.append(np.array(data.oMf[frame_id].homogeneous))
         return np.array(out)
+
+    def hand_positions(self, q_chain: np.ndarray) -> np.ndarray:
+        """Hand position (m) at each row of q (chain order), by Pinocchio."""
+        return self.frame_placements(q_chain, "hand")[:, :3, 3]
 
     def skeleton(self, q_chain: np.ndarray) -> np.ndarray:
         """(knots, points, 3) positions of shoulder, elbow, [wrist,] hand, by Pinocchio.

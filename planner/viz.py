@@ -22,6 +22,8 @@ from meshcat import commands as mc, geometry as mg
 from meshcat.animation import Animation, AnimationFrameVisualizer
 from meshcat.path import Path
 
+from .subject import STUDY_UPPER_ARM_M
+
 HUMAN_MESHES = "cmeel.prefix/share/example-robot-data/robots/human_description/meshes"
 SKIN = 0xE0B48F
 MIRROR_SKIN = 0xD2A27C
@@ -33,7 +35,7 @@ BAR_RADIUS_M = 0.014
 VISUAL_HAND_M = 0.08        # drawn hand length where the model has no hand segment
 CHEST_TOP_M = 0.06          # chest surface above the shoulder joints (lying supine)
 TORSO_DEPTH_M = 0.23
-TORSO_LENGTH_PER_UPPER_ARM = 0.47 / 0.3012
+TORSO_LENGTH_PER_UPPER_ARM = 0.47 / STUDY_UPPER_ARM_M   # the human model's torso
 LOOP_REPETITIONS = 10000    # Meshcat has no 'forever'
 
 
@@ -112,17 +114,6 @@ def _segments(arm):
     return segments
 
 
-def _placements(arm, q_chain, frame):
-    import pinocchio as pin
-    model, data = arm.pin_model, arm.pin_model.createData()
-    fid = model.getFrameId(frame)
-    out = []
-    for q in q_chain:
-        pin.framesForwardKinematics(model, data, q)
-        out.append(np.array(data.oMf[fid].homogeneous))
-    return np.array(out)
-
-
 def _set_object(obj, path: Path):
     return mc.SetObject(obj, path=path)
 
@@ -145,7 +136,7 @@ def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray) -> list:
     tracks = {}
     for node, frame, mesh, length in _segments(arm):
         scale = _limb_scale(mesh, length)
-        placements = _placements(arm, q_chain, frame)
+        placements = arm.frame_placements(q_chain, frame)
         commands.append(_set_object(_mesh_object(mesh, scale, SKIN), Path(("lift", "arm", node))))
         commands.append(_set_object(_mesh_object(mesh, scale, MIRROR_SKIN, mirrored=True),
                                      Path(("lift", "mirror", node))))
@@ -235,7 +226,7 @@ def _frame_between(p0, p1) -> np.ndarray:
 
 def _legs(subject, midline, hip_x, hip_z, bench_top, floor) -> list:
     """Thighs along the bench, shins down to the floor, either side of the bench."""
-    scale = subject.upper_arm_m / 0.3012
+    scale = subject.upper_arm_m / STUDY_UPPER_ARM_M
     commands = []
     for side, sign in (("right", -1.0), ("left", 1.0)):
         hip = np.array([hip_x, midline + sign * 0.09, hip_z])
