@@ -20,9 +20,9 @@ from planner.model import ArmModel
 def solve_baseline(subject, settings: bench.PlanSettings) -> dict:
     """Build and solve once; returns build/solve times, iterations, status, efforts."""
     start = time.perf_counter()
-    arm = ArmModel.build(subject, settings.model, settings.inertia)
+    arm = ArmModel.build(subject, settings.model, settings.inertia, settings.exercise)
     n, N = arm.nq, settings.intervals
-    dt = settings.duration_s / N
+    dt = settings.duration / N
     params = ca.DM(arm.parameters)
     fd, hand = arm.dynamics.forward_dynamics, arm.dynamics.hand_position
     weights = ca.DM(arm.from_study(np.asarray(settings.weights or
@@ -48,7 +48,8 @@ def solve_baseline(subject, settings: bench.PlanSettings) -> dict:
     (x_low, x_high), (u_low, u_high) = bench._bounds(arm, settings, start_yaw)
     y0 = hand(X[:n, 0], params)[1]
     straight = 0
-    end_ref = hand(ca.vertcat(*[X[i, 0] if name == bench.YAW else bench.END_POSE_RAD[name]
+    end_pose = settings.exercise.end_pose_rad()
+    end_ref = hand(ca.vertcat(*[X[i, 0] if name == bench.YAW else end_pose[name]
                                 for i, name in enumerate(arm.chain_names)]), params)
     start_hand = hand(X[:n, 0], params)
     for k in range(N + 1):

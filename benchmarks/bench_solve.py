@@ -57,7 +57,8 @@ def _stats(values):
 def measure(subject, settings, repeats):
     model_s, nlp_s = [], []
     for _ in range(repeats):
-        t, arm = _timed(lambda: ArmModel.build(subject, settings.model, settings.inertia))
+        t, arm = _timed(lambda: ArmModel.build(subject, settings.model, settings.inertia,
+                                               settings.exercise))
         model_s.append(t)
         dynamics_for.cache_clear()           # the symbolic build from scratch, every time
         t, _ = _timed(lambda: BenchProblem(dynamics_for(arm.dynamics.topology), arm.layout.planar,

@@ -8,20 +8,20 @@ from __future__ import annotations
 import functools
 import math
 import time
-from dataclasses import dataclass, asdict, replace
+from dataclasses import dataclass, asdict, field, replace
 
 import casadi as ca
 import numpy as np
 
 from . import plan as report
 from . import solver_cache
+from .exercise import Exercise, flat_bench
 from .model import ArmModel, dynamics_for
 from .ocp import OptimalControlProblem
 
-# Boundary poses (formulation, "Boundary conditions"). The end yaw is always free;
-# the start yaw is fixed or free depending on the grip setting.
-START_POSE_RAD = {"shoulder_pitch": -math.pi / 8, "elbow": 5 * math.pi / 8, "wrist": 0.0}
-END_POSE_RAD = {"shoulder_pitch": math.pi / 2, "elbow": 0.0, "wrist": 0.0}
+# Boundary poses come from the exercise (planner/exercises/flat-bench.yaml is the
+# formulation's). The end yaw is always free; the start yaw is fixed or free depending
+# on the grip setting.
 YAW = "shoulder_yaw"
 SMOOTHNESS_WEIGHT = 0.1      # lambda_1
 JOINT_SPEED_WEIGHT = 0.1     # lambda_2
@@ -42,23 +42,39 @@ class PlanningError(ValueError):
 @dataclass(frozen=True)
 class PlanSettings:
     model: str = "B"
-    grip: object = "free"            # 'free' or a grip width in % of biacromial
+    grip: object = None              # 'free', a grip in % of biacromial, None = the exercise's
     start_yaw_rad: float | None = None   # fixes the start yaw directly (overrides grip)
     straight_path: bool = False
     hand_on_bar: str = "soft"
     inertia: str = "study"
     weights: tuple | None = None     # study joint order; None = from joint condition
     intervals: int = 100
-    duration_s: float = 2.0
+    duration_s: float | None = None  # None = the exercise's duration
     scheme: str = "hermite-simpson"
     dynamics_form: str = "implicit"  # or 'explicit' (forward dynamics, as the study did)
     max_iterations: int = 3000       # IPOPT's limit (the study's)
     # Start value of the yaw in the initial guess when the start yaw is free (the
     # study's guess is 0); other values give the further starts of a multi-start.
     yaw_guess_rad: float | None = None
+    exercise: Exercise = field(default_factory=flat_bench)
+
+    @property
+    def duration(self) -> float:
+        return self.exercise.duration_s if self.duration_s is None else self.duration_s
+
+    @property
+    def grip_choice(self):
+        """'free' or a grip in %: the setting, else the exercise's default grip."""
+        if self.grip is not None:
+            return self.grip
+        return "free" if self.exercise.grip_pct is None else self.exercise.grip_pct
 
     def to_dict(self) -> dict:
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
+        out = {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()
+               if k != "exercise"}
+        out.update(grip=self.grip_choice, duration_s=self.duration,
+                   exercise=self.exercise.to_dict())
+        return out
 
 
 def default_weights(subject, arm: ArmModel) -> tuple:
@@ -101,8 +117,14 @@ class BenchProblem:
             deviation += ca.sumsqr(ocp.hand(k)[[0, 2]] - ref[[0, 2]])
         ocp.add_cost("straight_path", straight * deviation)
 
-        ocp.add_constraint("hand not behind head", {k: ocp.hand(k)[0] for k in range(N + 1)},
-                           unit="m")
+        # 'Not behind the head' is along the world's horizontal, which for an inclined
+        # torso is not the torso's x axis (exercise.horizontal_axis).
+        horizontal = ocp.parameter("horizontal_axis", 3)
+        ocp.add_constraint("hand not behind head",
+                           {k: ca.dot(ocp.hand(k), horizontal) for k in range(N + 1)}, unit="m")
+        elbow = dynamics.topology.joint_names.index("elbow")
+        ocp.add_constraint("elbow above floor",
+                           {k: ocp.joint_position(k, elbow)[2] for k in range(N + 1)}, unit="m")
         if not planar:
             ocp.add_constraint("hand on bar", {k: ocp.hand(k)[1] - ocp.hand(0)[1]
                                                for k in range(1, N + 1)}, unit="m")
@@ -134,13 +156,13 @@ def bench_problem(topology, planar: bool, intervals: int, scheme: str,
 
 def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     t0 = time.perf_counter()
-    arm = ArmModel.build(subject, settings.model, settings.inertia)
+    arm = ArmModel.build(subject, settings.model, settings.inertia, settings.exercise)
     model_build_s = time.perf_counter() - t0
     _check_settings(settings, arm)
     t0 = time.perf_counter()
     problem = bench_problem(*problem_shape(arm, settings))
     nlp_build_s = time.perf_counter() - t0
-    weights = settings.weights or default_weights(subject, arm)
+    weights = settings.weights or settings.exercise.weights or default_weights(subject, arm)
     start_yaw = resolve_start_yaw(arm, settings)
     solution = problem.ocp.solve(_parameters(arm, settings, weights),
                                  *_bounds(arm, settings, start_yaw),
@@ -154,7 +176,8 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
 
 def has_free_start_yaw(settings: PlanSettings) -> bool:
     """Whether the start yaw (the grip) is a decision: only then do yaw guesses differ."""
-    return settings.model == "B" and settings.grip == "free" and settings.start_yaw_rad is None
+    return (settings.model == "B" and settings.grip_choice == "free"
+            and settings.start_yaw_rad is None)
 
 
 def problem_shape(arm: ArmModel, settings: PlanSettings) -> tuple:
@@ -189,9 +212,10 @@ def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
     if not MIN_INTERVALS <= settings.intervals <= MAX_INTERVALS:
         raise PlanningError(f"intervals must be {MIN_INTERVALS}-{MAX_INTERVALS}, "
                             f"got {settings.intervals}")
-    if not (math.isfinite(settings.duration_s) and 0 < settings.duration_s <= MAX_DURATION_S):
+    if not (math.isfinite(settings.duration) and 0 < settings.duration <= MAX_DURATION_S):
         raise PlanningError(f"duration must be more than 0 and at most {MAX_DURATION_S:g} s, "
-                            f"got {settings.duration_s} s")
+                            f"got {settings.duration} s")
+    _check_poses_in_range(settings, arm)
     _check_reachable_in_time(settings, arm)
     if settings.weights is not None:
         if len(settings.weights) != arm.nq:
@@ -199,7 +223,8 @@ def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
                                 f"({', '.join(arm.joint_names)}), got {len(settings.weights)}")
         if any(not (w > 0 and math.isfinite(w)) for w in settings.weights):
             raise PlanningError(f"weights must be positive numbers, got {settings.weights}")
-    if arm.layout.planar and (settings.grip != "free" or settings.start_yaw_rad is not None):
+    if arm.layout.planar and (settings.grip not in (None, "free")
+                              or settings.start_yaw_rad is not None):
         raise PlanningError(f"Model {arm.model_name} is planar: its grip is the shoulder "
                             "width (100 %); use Model B to set a grip")
 
@@ -208,15 +233,33 @@ def _check_reachable_in_time(settings: PlanSettings, arm: ArmModel) -> None:
     """A joint whose fixed travel exceeds its velocity limit times the duration cannot
     make the lift at all: say so before asking the solver."""
     v_max = arm.limits()[2]
+    start, end = settings.exercise.start_pose_rad(), settings.exercise.end_pose_rad()
     for name in arm.chain_names:
-        if name in START_POSE_RAD and name in END_POSE_RAD:
-            travel = abs(END_POSE_RAD[name] - START_POSE_RAD[name])
+        if name in start and name in end:
+            travel = abs(end[name] - start[name])
             fastest = travel / v_max[arm.chain_index(name)]
-            if fastest >= settings.duration_s:
+            if fastest >= settings.duration:
                 raise PlanningError(
                     f"{name} must turn {math.degrees(travel):.1f} deg; at its velocity limit "
                     f"({v_max[arm.chain_index(name)]:g} rad/s) that takes at least {fastest:.2f} s, "
-                    f"so a {settings.duration_s:g} s lift is impossible")
+                    f"so a {settings.duration:g} s lift is impossible")
+
+
+def _check_poses_in_range(settings: PlanSettings, arm: ArmModel) -> None:
+    """The exercise's start and end poses must lie in the arm's (exercise's) joint ranges."""
+    q_low, q_high = arm.limits()[:2]
+    exercise = settings.exercise
+    for label, pose in (("start", exercise.start_pose_rad()), ("end", exercise.end_pose_rad())):
+        for name, value in pose.items():
+            if name not in arm.chain_names:
+                continue
+            j = arm.chain_index(name)
+            if not q_low[j] - 1e-9 <= value <= q_high[j] + 1e-9:
+                raise PlanningError(
+                    f"exercise '{exercise.name}': the {label} pose puts {name} at "
+                    f"{math.degrees(value):.1f} deg, outside its range "
+                    f"{math.degrees(q_low[j]):.1f}..{math.degrees(q_high[j]):.1f} deg "
+                    "(widen joint_limits_deg or change the pose)")
 
 
 def resolve_start_yaw(arm: ArmModel, settings: PlanSettings):
@@ -229,32 +272,32 @@ def resolve_start_yaw(arm: ArmModel, settings: PlanSettings):
             raise PlanningError(f"start yaw {math.degrees(settings.start_yaw_rad):.1f} deg is "
                                 f"outside its range {math.degrees(low):g}-{math.degrees(high):g} deg")
         return float(settings.start_yaw_rad)
-    if settings.grip == "free":
+    if settings.grip_choice == "free":
         return None
-    return yaw_for_grip(arm, float(settings.grip))
+    return yaw_for_grip(arm, float(settings.grip_choice), settings.exercise)
 
 
-def start_pose(arm: ArmModel, yaw: float = 0.0) -> np.ndarray:
-    pose = dict(START_POSE_RAD, **{YAW: yaw})
+def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
+    pose = dict(exercise.start_pose_rad(), **{YAW: yaw})
     return np.array([pose[name] for name in arm.chain_names])
 
 
-def end_pose(arm: ArmModel, yaw: float = 0.0) -> np.ndarray:
-    pose = dict(END_POSE_RAD, **{YAW: yaw})
+def end_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
+    pose = dict(exercise.end_pose_rad(), **{YAW: yaw})
     return np.array([pose[name] for name in arm.chain_names])
 
 
-def grip_at_yaw(arm: ArmModel, yaw: float) -> tuple[float, float]:
+def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None) -> tuple[float, float]:
     """(cm, %) grip of the start pose with this yaw, from Pinocchio's kinematics."""
-    lateral = arm.hand_positions(start_pose(arm, yaw))[0, 1]
+    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw))[0, 1]
     return report.grip_width(lateral, arm.subject.biacromial_m)
 
 
-def yaw_for_grip(arm: ArmModel, grip_pct: float) -> float:
+def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = None) -> float:
     """Start yaw that puts the hands at `grip_pct` of biacromial width (bisection: the
     lateral hand offset grows monotonically with the yaw over its range)."""
     low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
-    narrowest, widest = grip_at_yaw(arm, low)[1], grip_at_yaw(arm, high)[1]
+    narrowest, widest = grip_at_yaw(arm, low, exercise)[1], grip_at_yaw(arm, high, exercise)[1]
     if not narrowest <= grip_pct <= widest:
         hint = (" (a grip inside shoulder width needs a negative yaw, outside the "
                 "formulation's range)" if grip_pct < narrowest else "")
@@ -262,19 +305,20 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float) -> float:
                             f"pose: possible {narrowest:.1f}-{widest:.1f} % of biacromial{hint}")
     for _ in range(60):
         mid = 0.5 * (low + high)
-        low, high = (mid, high) if grip_at_yaw(arm, mid)[1] < grip_pct else (low, mid)
+        low, high = (mid, high) if grip_at_yaw(arm, mid, exercise)[1] < grip_pct else (low, mid)
     return 0.5 * (low + high)
 
 
 def _parameters(arm: ArmModel, settings: PlanSettings, weights) -> dict:
     from_start = np.array([1.0 if name == YAW else 0.0 for name in arm.chain_names])
     return {"model": arm.parameters,
-            "dt": settings.duration_s / settings.intervals,
+            "dt": settings.duration / settings.intervals,
             "torque_weights": arm.from_study(np.asarray(weights, float)),
             "smoothness_weight": SMOOTHNESS_WEIGHT,
             "joint_speed_weight": JOINT_SPEED_WEIGHT,
             "straight_path_weight": 1.0 if settings.straight_path else 0.0,
-            "reference_end_q": end_pose(arm),
+            "reference_end_q": end_pose(arm, settings.exercise),
+            "horizontal_axis": np.array(settings.exercise.horizontal_axis()),
             "reference_from_start": from_start}
 
 
@@ -284,7 +328,8 @@ def _bounds(arm: ArmModel, settings: PlanSettings, start_yaw):
     x_low = np.tile(np.concatenate([q_low, -v_max]), (knots, 1))
     x_high = np.tile(np.concatenate([q_high, v_max]), (knots, 1))
     nq = arm.nq
-    for knot, pose in ((0, START_POSE_RAD), (-1, END_POSE_RAD)):
+    for knot, pose in ((0, settings.exercise.start_pose_rad()),
+                       (-1, settings.exercise.end_pose_rad())):
         for name, value in pose.items():
             if name in arm.chain_names:
                 x_low[knot, arm.chain_index(name)] = x_high[knot, arm.chain_index(name)] = value
@@ -300,27 +345,33 @@ def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw):
     linear from start to end; the yaw from its start value to half of it, its start
     value being the fixed one, else `settings.yaw_guess_rad` (the study's: 0)."""
     knots = settings.intervals + 1
-    q = np.linspace(start_pose(arm, start_yaw or 0.0), end_pose(arm, 0.0), knots)
+    exercise = settings.exercise
+    q = np.linspace(start_pose(arm, exercise, start_yaw or 0.0), end_pose(arm, exercise, 0.0),
+                    knots)
     if YAW in arm.chain_names:
         yaw = start_yaw if start_yaw is not None else (settings.yaw_guess_rad or 0.0)
         q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
     if arm.layout.planar:
         pitch = arm.chain_index("shoulder_pitch")
         rising = knots // 2
-        q[:rising, pitch] = np.linspace(START_POSE_RAD["shoulder_pitch"],
-                                        END_POSE_RAD["shoulder_pitch"], rising)
-        q[rising:, pitch] = END_POSE_RAD["shoulder_pitch"]
+        start, end = exercise.start_pose_rad(), exercise.end_pose_rad()
+        q[:rising, pitch] = np.linspace(start["shoulder_pitch"], end["shoulder_pitch"], rising)
+        q[rising:, pitch] = end["shoulder_pitch"]
     x = np.hstack([q, np.zeros_like(q)])
     return x, np.zeros((knots, arm.nq))
 
 
 def _constraint_bounds(settings: PlanSettings) -> dict:
     band = BAR_TOLERANCE_M if settings.hand_on_bar == "soft" else 0.0
-    return {"hand not behind head": (0.0, np.inf), "hand on bar": (-band, band)}
+    if not settings.exercise.bar:              # dumbbells: each hand moves freely sideways
+        band = np.inf
+    floor = settings.exercise.elbow_floor_m
+    return {"hand not behind head": (0.0, np.inf), "hand on bar": (-band, band),
+            "elbow above floor": (-np.inf if floor is None else floor, np.inf)}
 
 
 def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> report.Plan:
-    dt = settings.duration_s / settings.intervals
+    dt = settings.duration / settings.intervals
     nq, joints = arm.nq, arm.joint_names
     q, v = solution.x[:, :nq], solution.x[:, nq:]
     hand = arm.hand_positions(q)
@@ -337,7 +388,7 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
         settings=settings.to_dict(), joints=joints,
         weights=dict(zip(joints, map(float, weights))),
-        time_s=np.linspace(0.0, settings.duration_s, settings.intervals + 1),
+        time_s=np.linspace(0.0, settings.duration, settings.intervals + 1),
         q_rad=arm.to_study(q), v_rad_s=arm.to_study(v), tau_Nm=tau, hand_path_m=hand,
         effort_Nms=report.efforts(tau, dt, joints), peak_torque_Nm=report.peak_torques(tau, joints),
         yaw_start_deg=None if yaw is None else math.degrees(q[0, yaw]),

@@ -241,8 +241,8 @@ def aba_expr(topology, params, q, v, tau):
     return ca.vertcat(*qdd)
 
 
-def frame_position_expr(topology, params, q):
-    joints, (R_frame, p_frame), _ = _unpack(params, topology)
+def _world_placements(topology, joints, q) -> list:
+    """(R, p) of every joint frame in the world, by forward kinematics."""
     placements = []
     for i, (R_placement, p, _) in enumerate(joints):
         R = ca.mtimes(R_placement, _rotation_about(topology.axes[i], q[i]))
@@ -252,8 +252,18 @@ def frame_position_expr(topology, params, q):
             placements.append((ca.mtimes(R_parent, R), p_parent + ca.mtimes(R_parent, p)))
         else:
             placements.append((R, p))
-    R_joint, p_joint = placements[topology.frame_parent - 1]
+    return placements
+
+
+def frame_position_expr(topology, params, q):
+    joints, (R_frame, p_frame), _ = _unpack(params, topology)
+    R_joint, p_joint = _world_placements(topology, joints, q)[topology.frame_parent - 1]
     return p_joint + ca.mtimes(R_joint, p_frame)
+
+
+def joint_positions_expr(topology, params, q):
+    joints, _, _ = _unpack(params, topology)
+    return ca.horzcat(*[p for _, p in _world_placements(topology, joints, q)])
 
 
 @dataclass(frozen=True)
@@ -263,6 +273,7 @@ class SymbolicDynamics:
     forward_dynamics: ca.Function    # (q, v, tau, model) -> a
     inverse_dynamics: ca.Function    # (q, v, a, model) -> tau
     hand_position: ca.Function       # (q, model) -> p (world frame, m)
+    joint_positions: ca.Function     # (q, model) -> 3 x nq joint origins (world frame, m)
     backend: str
 
 
@@ -278,4 +289,7 @@ def build_dynamics(topology: Topology) -> SymbolicDynamics:
                       ["q", "v", "a", "model"], ["tau"])
     hand = ca.Function(f"{topology.frame_name}_position", [q, params],
                        [frame_position_expr(topology, params, q)], ["q", "model"], ["p"])
-    return SymbolicDynamics(topology, fd, inv, hand, backend="planner.dynamics (SX RNEA/ABA)")
+    origins = ca.Function("joint_positions", [q, params],
+                          [joint_positions_expr(topology, params, q)], ["q", "model"], ["p"])
+    return SymbolicDynamics(topology, fd, inv, hand, origins,
+                            backend="planner.dynamics (SX RNEA/ABA)")

@@ -33,9 +33,15 @@ class ArmModel:
     parameters: np.ndarray     # the `model` input of the symbolic functions
 
     @classmethod
-    def build(cls, subject, model_name: str = "B", inertia: str = "study") -> "ArmModel":
-        text = urdf.generate_urdf(subject, model_name, inertia)
+    def build(cls, subject, model_name: str = "B", inertia: str = "study",
+              exercise=None) -> "ArmModel":
+        """The subject's arm; an exercise may change joint ranges and, through the torso's
+        angle, the gravity the arm feels (in the torso frame)."""
+        limits = exercise.limits() if exercise is not None else None
+        text = urdf.generate_urdf(subject, model_name, inertia, limits)
         model = pin.buildModelFromXML(text)
+        if exercise is not None:
+            model.gravity.linear = np.array(exercise.gravity_in_torso_frame())
         topology = topology_of(model, "hand")
         dynamics = dynamics_for(topology)
         return cls(subject, model_name, inertia, text, model, urdf.layout(model_name), dynamics,

@@ -129,6 +129,10 @@ class OptimalControlProblem:
             self._hand_cache[k] = self.dynamics.hand_position(self.q(k), self.model)
         return self._hand_cache[k]
 
+    def joint_position(self, k, joint: int) -> ca.SX:
+        """World position of a joint's origin (chain index) at knot k."""
+        return self.dynamics.joint_positions(self.q(k), self.model)[:, joint]
+
     def hand_at(self, q) -> ca.SX:
         return self.dynamics.hand_position(q, self.model)
 

@@ -111,8 +111,11 @@ def segment_inertia(link: str, length: float, mass: float, model: str, inertia: 
     return mass * radius ** 2 / 2.0, across, across
 
 
-def generate_urdf(subject, model: str = "B", inertia: str = "study") -> str:
-    """URDF text of `subject`'s arm for `model` with the chosen inertia convention."""
+def generate_urdf(subject, model: str = "B", inertia: str = "study", limits=None) -> str:
+    """URDF text of `subject`'s arm for `model` with the chosen inertia convention;
+    `limits` (joint -> (low, high) rad) replaces the formulation's range of motion for
+    exercises that need another (e.g. an overhead press)."""
+    limits = {**RANGE_OF_MOTION_RAD, **(limits or {})}
     arm = layout(model)
     numbers = segment_numbers(subject, model)
     lines = ['<?xml version="1.0"?>',
@@ -125,7 +128,7 @@ def generate_urdf(subject, model: str = "B", inertia: str = "study") -> str:
     parent_length = {"torso": 0.0, "shoulder_link": 0.0, **{k: v[0] for k, v in numbers.items()}}
     for joint in arm.joints:
         offset = parent_length[joint.parent] if joint.offset_m is None else joint.offset_m
-        lines += _revolute_joint(joint, offset)
+        lines += _revolute_joint(joint, offset, limits[joint.name])
     hand_offset = numbers[arm.hand_parent][0]
     lines += ['  <link name="hand"/>',
               '  <joint name="hand_fixed" type="fixed">',
@@ -154,8 +157,8 @@ def _segment_link(link, length, mass, model, inertia):
             '  </link>']
 
 
-def _revolute_joint(joint, offset):
-    low, high = RANGE_OF_MOTION_RAD[joint.name]
+def _revolute_joint(joint, offset, limits):
+    low, high = limits
     axis = " ".join(f"{a:g}" for a in joint.axis)
     return [f'  <joint name="{joint.name}" type="revolute">',
             f'    <parent link="{joint.parent}"/>',
