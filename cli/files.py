@@ -85,6 +85,34 @@ def _refuse_duplicate_keys(node, path) -> None:
             _refuse_duplicate_keys(item, path)
 
 
+MAX_EXERCISE_BYTES = 64 * 1024
+
+
+def read_exercise(name_or_path: str):
+    """A shipped exercise by name, or a user's exercise YAML file."""
+    from planner.exercise import Exercise, ExerciseError, builtin, builtin_names
+    try:
+        if name_or_path in builtin_names():
+            return builtin(name_or_path)
+        path = Path(name_or_path)
+        if not path.suffix and not path.exists():
+            return builtin(name_or_path)           # says which names exist
+        text = read_text_file(path, "an exercise YAML file", MAX_EXERCISE_BYTES)
+        return Exercise.from_mapping(load_yaml(text, path), source=str(path))
+    except ExerciseError as error:
+        raise UserError(str(error)) from None
+
+
+def run_exercises(argv) -> int:
+    """plan-lift exercises: one line per shipped exercise."""
+    from planner.exercise import builtin, builtin_names
+    if argv:
+        raise UserError("plan-lift exercises takes no arguments")
+    for name in builtin_names():
+        print(f"{name:<18} {builtin(name).description}")
+    return 0
+
+
 def plan_files(plan, figures: dict) -> dict:
     """file name -> bytes for one plan's output folder."""
     files = {"plan.json": (json.dumps(plan.to_dict(), indent=1) + "\n").encode(),

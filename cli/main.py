@@ -29,6 +29,8 @@ SUBCOMMANDS: dict = {
     "view": ("play a plan in a live Meshcat viewer", "view:run_view"),
     "compare": ("overlay several plans and print their numbers side by side",
                 "view:run_compare"),
+    "exercises": ("list the shipped exercises (use one with --exercise NAME)",
+                  "files:run_exercises"),
 }
 
 
@@ -95,9 +97,13 @@ def add_settings_arguments(parser) -> None:
     """The planner settings, shared by the plan and sweep commands."""
     parser.add_argument("--model", choices=("A", "A3", "B"), default="B",
                         help="arm model: A (2D, 2 DoF), A3 (2D with wrist), B (3D, 3 DoF); default B")
-    parser.add_argument("--grip", type=_grip, default="free", metavar="free|PCT",
+    parser.add_argument("--exercise", default="flat-bench", metavar="NAME|FILE",
+                        help="a shipped exercise (plan-lift exercises lists them) or your own "
+                             "exercise YAML; default flat-bench, the study's")
+    parser.add_argument("--grip", type=_grip, default=None, metavar="free|PCT",
                         help="'free' (the grip is a decision) or a grip width in %% of "
-                             "biacromial width, met exactly through the start yaw")
+                             "biacromial width, met exactly through the start yaw; default: "
+                             "the exercise's (free for the flat bench)")
     parser.add_argument("--straight-path", action="store_true",
                         help="add the study's straight-bar-path cost term")
     parser.add_argument("--hand-on-bar", choices=("soft", "exact"), default="soft",
@@ -109,8 +115,9 @@ def add_settings_arguments(parser) -> None:
                              "elbow); default from the subject's joint condition")
     parser.add_argument("--intervals", type=positive(int), default=100, metavar="N",
                         help="collocation intervals (N+1 knots); default 100")
-    parser.add_argument("--duration", type=positive(float), default=2.0, metavar="S",
-                        help="duration of the concentric phase in seconds; default 2")
+    parser.add_argument("--duration", type=positive(float), default=None, metavar="S",
+                        help="duration of the concentric phase in seconds; default: the "
+                             "exercise's (2 s)")
     parser.add_argument("--scheme", choices=("hermite-simpson", "trapezoidal"),
                         default="hermite-simpson", help="collocation scheme")
     parser.add_argument("--max-iterations", type=positive(int), default=3000, metavar="K",
@@ -141,7 +148,9 @@ def build_parser() -> argparse.ArgumentParser:
 
 def settings_from_args(args):
     from planner.bench import PlanSettings
+    from .files import read_exercise
     return PlanSettings(model=args.model, grip=args.grip, straight_path=args.straight_path,
+                        exercise=read_exercise(args.exercise),
                         hand_on_bar=args.hand_on_bar, inertia=args.inertia, weights=args.weights,
                         intervals=args.intervals, duration_s=args.duration, scheme=args.scheme,
                         max_iterations=args.max_iterations)
@@ -196,8 +205,9 @@ def _report_failure(result, out_dir, args) -> int:
 
 def summary(plan, out_dir, n_figures: int) -> str:
     s = plan.settings
-    lines = [f"plan-lift: {plan.subject['name']} - Model {plan.model}, {plan.inertia} inertia, "
-             f"{s['scheme']} N={s['intervals']}, T={s['duration_s']:g} s, grip {s['grip']}"]
+    lines = [f"plan-lift: {plan.subject['name']} - {s['exercise']['name']}, Model {plan.model}, "
+             f"{plan.inertia} inertia, {s['scheme']} N={s['intervals']}, "
+             f"T={s['duration_s']:g} s, grip {s['grip']}"]
     grip = f"{plan.grip_width_cm:.1f} cm ({plan.grip_width_pct:.1f} % of biacromial)"
     if plan.yaw_start_deg is not None:
         grip += f"; shoulder yaw {plan.yaw_start_deg:.1f} deg at start, {plan.yaw_end_deg:.1f} at end"

@@ -14,7 +14,7 @@ import casadi as ca
 import numpy as np
 
 from . import plan as report
-from . import solver_cache
+from . import solver_cache, terms
 from .exercise import Exercise, flat_bench
 from .model import ArmModel, dynamics_for
 from .ocp import OptimalControlProblem
@@ -104,18 +104,12 @@ class BenchProblem:
         q_end_ref = ocp.parameter("reference_end_q", n)
         from_start = ocp.parameter("reference_from_start", n)
 
-        ocp.add_cost("torque", ocp.integrate_control_cost(
-            lambda u: ca.sum1(weights * u ** 2)))
-        ocp.add_cost("smoothness", smooth * sum(ca.sumsqr(ocp.u(k + 1) - ocp.u(k))
-                                                for k in range(N)))
-        ocp.add_cost("joint_speed", speed * sum(ca.sumsqr(ocp.v(k)) for k in range(N)))
+        ocp.add_cost("torque", terms.torque_effort(ocp, weights))
+        ocp.add_cost("smoothness", smooth * terms.torque_smoothness(ocp))
+        ocp.add_cost("joint_speed", speed * terms.joint_speed(ocp))
         q_ref_end = from_start * ocp.q(0) + (1 - from_start) * q_end_ref
-        start_hand, end_hand = ocp.hand(0), ocp.hand_at(q_ref_end)
-        deviation = 0
-        for k in range(N + 1):
-            ref = start_hand + (k / N) * (end_hand - start_hand)
-            deviation += ca.sumsqr(ocp.hand(k)[[0, 2]] - ref[[0, 2]])
-        ocp.add_cost("straight_path", straight * deviation)
+        ocp.add_cost("straight_path", straight * terms.straight_path(
+            ocp, ocp.hand(0), ocp.hand_at(q_ref_end), axes=(0, 2)))   # in the side view
 
         # 'Not behind the head' is along the world's horizontal, which for an inclined
         # torso is not the torso's x axis (exercise.horizontal_axis).

@@ -152,9 +152,11 @@ def peak_torques(tau: np.ndarray, joints) -> dict:
     return {joint: float(np.max(np.abs(tau[:, j]))) for j, joint in enumerate(joints)}
 
 
-def grip_width(lateral_offset_m: float, biacromial_m: float) -> tuple[float, float]:
-    """(cm, % of biacromial) for hands `lateral_offset_m` outside each shoulder."""
-    width = biacromial_m + 2.0 * abs(lateral_offset_m)
+def grip_width(hand_y_m: float, biacromial_m: float) -> tuple[float, float]:
+    """(cm, % of biacromial) of the grip whose modelled hand (the -y arm) is at lateral
+    position `hand_y_m`: biacromial + 2 x the offset outside the shoulder, which is
+    negative for a close grip (hands inside the shoulders, y > 0)."""
+    width = biacromial_m - 2.0 * hand_y_m
     return 100.0 * width, 100.0 * width / biacromial_m
 
 

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import base64
 import functools
-import glob
 import os
 import sys
 
@@ -24,7 +23,6 @@ from meshcat.path import Path
 
 from .subject import STUDY_UPPER_ARM_M
 
-HUMAN_MESHES = "cmeel.prefix/share/example-robot-data/robots/human_description/meshes"
 SKIN = 0xE0B48F
 MIRROR_SKIN = 0xD2A27C
 BAR_COLOR = 0x8A8F98
@@ -47,15 +45,11 @@ class VizError(RuntimeError):
 
 def human_mesh_dir() -> str:
     """The human model's STL folder of the installed example-robot-data wheel."""
-    for entry in sys.path:
-        folder = os.path.join(entry, HUMAN_MESHES)
-        if os.path.isdir(folder):
-            return folder
-    found = glob.glob(os.path.join(sys.prefix, "lib", "python*", "site-packages", HUMAN_MESHES))
-    if found:
-        return found[0]
-    raise VizError("example-robot-data's human meshes were not found (pip install "
-                   "example-robot-data)")
+    from .robot import RobotError, example_robot_data_dir
+    try:
+        return os.path.join(example_robot_data_dir(), "human_description", "meshes")
+    except RobotError as error:
+        raise VizError(str(error)) from None
 
 
 @functools.lru_cache(maxsize=None)
@@ -126,11 +120,20 @@ def _translation(p) -> np.ndarray:
 
 # --- the scene ----------------------------------------------------------------------
 
-def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray) -> list:
-    """All Meshcat commands that draw and animate the lift (joint order: chain)."""
+UPRIGHT_RAD = np.radians(60.0)     # from here on the lifter sits: no bench, no legs drawn
+
+
+def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray,
+                   torso_angle_rad: float = 0.0) -> list:
+    """All Meshcat commands that draw and animate the lift (joint order: chain). Poses
+    are in the torso frame; the whole scene is turned by the torso's angle."""
     s = arm.subject
     midline = s.biacromial_m / 2.0
-    commands = _static_scene(s, midline)
+    commands = _static_scene(s, midline, upright=torso_angle_rad >= UPRIGHT_RAD)
+    tilt = np.eye(4)
+    c, n = np.cos(torso_angle_rad), np.sin(torso_angle_rad)
+    tilt[:3, :3] = [[c, 0.0, n], [0.0, 1.0, 0.0], [-n, 0.0, c]]       # Ry(torso angle)
+    commands += [mc.SetTransform(tilt, Path((root,))) for root in ("lift", "body")]
     hands = arm.hand_positions(q_chain)
     mirrored_hands = hands * np.array([1.0, -1.0, 1.0]) + np.array([0.0, 2 * midline, 0.0])
     tracks = {}
@@ -168,7 +171,7 @@ def _animation(tracks: dict, time_s: np.ndarray) -> Animation:
     return animation
 
 
-def _static_scene(subject, midline) -> list:
+def _static_scene(subject, midline, upright: bool = False) -> list:
     commands = []
     torso_len = TORSO_LENGTH_PER_UPPER_ARM * subject.upper_arm_m
     width = 0.85 * subject.biacromial_m
@@ -186,6 +189,15 @@ def _static_scene(subject, midline) -> list:
     commands.append(mc.SetTransform(_translation([neck_x - head_length, midline, centre_z + 0.02]),
                                     Path(("body", "head"))))
     bench_top = CHEST_TOP_M - TORSO_DEPTH_M
+    if upright:                 # seated: a backrest behind the torso instead of a bench
+        commands.append(_set_object(mg.Mesh(mg.Box([0.7, 0.30, 0.05]),
+                                            mg.MeshLambertMaterial(color=BENCH_COLOR)),
+                                    Path(("body", "backrest"))))
+        commands.append(mc.SetTransform(_translation([0.25, midline, bench_top - 0.025]),
+                                        Path(("body", "backrest"))))
+        commands.append(mc.SetProperty("visible", False, Path(("Grid",))))
+        commands.append(mc.SetProperty("visible", False, Path(("Axes",))))
+        return commands
     commands.append(_set_object(mg.Mesh(mg.Box([1.25, 0.30, 0.06]),
                                          mg.MeshLambertMaterial(color=BENCH_COLOR)),
                                  Path(("body", "bench"))))
@@ -281,12 +293,14 @@ def plan_scene(plan) -> list:
     """The scene of a Plan (also one read back from plan.json)."""
     from .model import ArmModel
     from .subject import Subject
-    arm = ArmModel.build(Subject(**plan.subject), plan.model, plan.inertia)
-    return scene_commands(arm, arm.from_study(plan.q_rad), plan.time_s)
+    from .exercise import Exercise
+    exercise = Exercise.from_mapping(plan.settings["exercise"], source="plan.json")
+    arm = ArmModel.build(Subject(**plan.subject), plan.model, plan.inertia, exercise)
+    return scene_commands(arm, arm.from_study(plan.q_rad), plan.time_s, exercise.torso_angle_rad)
 
 
 def plan_title(plan) -> str:
-    return (f"{plan.subject['name']} - Model {plan.model}: grip {plan.grip_width_pct:.0f} % "
+    return (f"{plan.subject['name']} - {plan.settings['exercise']['name']}, Model {plan.model}: grip {plan.grip_width_pct:.0f} % "
             f"of shoulder width, bar path {plan.path_shape} ({plan.path_deviation_cm:.1f} cm)")
 
 
