@@ -27,6 +27,8 @@ from dataclasses import dataclass
 
 import yaml
 
+from .fields import check_mapping
+
 EXERCISE_DIR = pathlib.Path(__file__).resolve().parent / "exercises"
 JOINTS = ("shoulder_yaw", "shoulder_pitch", "elbow", "wrist")
 GRAVITY_M_S2 = 9.81
@@ -95,18 +97,7 @@ class Exercise:
     # --- reading ------------------------------------------------------------------------
     @classmethod
     def from_mapping(cls, data, source: str = "exercise") -> "Exercise":
-        if not isinstance(data, dict):
-            kind = "empty" if data is None else f"a {type(data).__name__}"
-            raise ExerciseError(f"{source}: expected a mapping of exercise fields, got {kind}")
-        for key in data:
-            if key not in _FIELDS:
-                close = difflib.get_close_matches(str(key), _FIELDS, n=1)
-                hint = f" (did you mean '{close[0]}'?)" if close else ""
-                raise ExerciseError(f"{source}: unknown field '{key}'{hint}; valid fields: "
-                                    f"{', '.join(_FIELDS)}")
-        missing = [k for k in _REQUIRED if k not in data]
-        if missing:
-            raise ExerciseError(f"{source}: missing required field(s): {', '.join(missing)}")
+        check_mapping(data, _FIELDS, _REQUIRED, source, "exercise", ExerciseError)
         text = lambda key: _text(data, key, source)
         values = {"name": text("name"), "description": text("description"),
                   "start_pose": _frozen(_pose(data["start_pose_deg"], "start_pose_deg", source)),

@@ -5,9 +5,10 @@ mapping into a `Subject`, so the library never touches user files.
 """
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass, field, asdict
+
+from .fields import check_mapping
 
 CONDITIONS = ("none", "pain", "injury")
 
@@ -84,13 +85,7 @@ class Subject:
     @classmethod
     def from_mapping(cls, data, source: str = "subject") -> "Subject":
         """Validate a mapping (e.g. from ``yaml.safe_load``); errors name `source` and the field."""
-        if not isinstance(data, dict):
-            kind = "empty" if data is None else f"a {type(data).__name__}"
-            raise SubjectError(f"{source}: expected a mapping of subject fields, got {kind}")
-        _reject_unknown_keys(data, source)
-        missing = [key for key in _REQUIRED if key not in data]
-        if missing:
-            raise SubjectError(f"{source}: missing required field(s): {', '.join(missing)}")
+        check_mapping(data, _REQUIRED + _OPTIONAL, _REQUIRED, source, "subject", SubjectError)
         values = {"name": _name(data["name"], source)}
         for key, (low, high, unit) in _RANGES.items():
             if key in data:
@@ -99,16 +94,6 @@ class Subject:
             if part in data:
                 values[part] = _condition(data[part], part, source)
         return cls(**values)
-
-
-def _reject_unknown_keys(data: dict, source: str) -> None:
-    known = _REQUIRED + _OPTIONAL
-    for key in data:
-        if key not in known:
-            close = difflib.get_close_matches(str(key), known, n=1)
-            hint = f" (did you mean '{close[0]}'?)" if close else ""
-            raise SubjectError(f"{source}: unknown field '{key}'{hint}; "
-                               f"valid fields: {', '.join(known)}")
 
 
 MAX_NAME_LENGTH = 100

@@ -2,7 +2,6 @@
 own exercise file works, bad files are refused clearly, and the planner runs a robot."""
 import json
 import math
-from dataclasses import replace
 
 import numpy as np
 import pytest
