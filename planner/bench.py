@@ -368,7 +368,10 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
     dt = settings.duration / settings.intervals
     nq, joints = arm.nq, arm.joint_names
     q, v = solution.x[:, :nq], solution.x[:, nq:]
-    hand = arm.hand_positions(q)
+    # Reported in the world (z up), so heights and 'horizontal' mean what they say for an
+    # inclined or upright torso too; for the flat bench the world is the torso frame.
+    to_world = settings.exercise.torso_to_world()
+    hand = arm.hand_positions(q) @ to_world.T
     grip_cm, grip_pct = report.grip_width(hand[0, 1], arm.subject.biacromial_m)
     deviation = report.path_deviation(hand)
     yaw = arm.chain_index(YAW) if YAW in arm.chain_names else None
@@ -390,7 +393,7 @@ def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> r
         grip_width_cm=grip_cm, grip_width_pct=grip_pct,
         path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
         path_bows_towards=report.path_bows_towards(hand),
-        skeleton_m=arm.skeleton(q), urdf_text=arm.urdf_text,
+        skeleton_m=arm.skeleton(q) @ to_world.T, urdf_text=arm.urdf_text,
         collocation_errors=errors, resimulation_errors=gaps, resimulation_tolerance=gap_tolerance,
         violations=violations, objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,

@@ -25,6 +25,7 @@ import math
 import pathlib
 from dataclasses import dataclass
 
+import numpy as np
 import yaml
 
 from .fields import check_mapping
@@ -78,6 +79,11 @@ class Exercise:
         hand stays on its positive side ('not behind the head')."""
         a = self.torso_angle_rad
         return (math.cos(a), 0.0, math.sin(a))
+
+    def torso_to_world(self) -> np.ndarray:
+        """Rotation from the torso frame to the world (z up): Ry(torso angle)."""
+        c, s = math.cos(self.torso_angle_rad), math.sin(self.torso_angle_rad)
+        return np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
 
     def limits(self) -> dict:
         return dict(self.joint_limits)

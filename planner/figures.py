@@ -11,12 +11,14 @@ def _pyplot():
     return plt
 
 
-AXIS_LABELS = {0: "x, towards the feet (cm)", 1: "y, lateral (cm)", 2: "z, up (cm)"}
+# Paths are in the world frame: x horizontal (towards the feet when lying), z up.
+AXIS_LABELS = {0: "x, horizontal, towards the feet (cm)", 1: "y, lateral (cm)", 2: "z, up (cm)"}
 PROJECTIONS = (("side view (x-z)", 0, 2), ("top view (x-y)", 0, 1), ("front view (y-z)", 1, 2))
 
 
 def _title(plan) -> str:
-    return f"{plan.subject['name']}: Model {plan.model}, weights " + \
+    exercise = plan.settings.get("exercise", {}).get("name", "flat-bench")
+    return f"{plan.subject['name']} ({exercise}): Model {plan.model}, weights " + \
         ", ".join(f"{w:g}" for w in plan.weights.values())
 
 

@@ -132,7 +132,7 @@ def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray,
     commands = _static_scene(s, midline, upright=torso_angle_rad >= UPRIGHT_RAD)
     tilt = np.eye(4)
     c, n = np.cos(torso_angle_rad), np.sin(torso_angle_rad)
-    tilt[:3, :3] = [[c, 0.0, n], [0.0, 1.0, 0.0], [-n, 0.0, c]]       # Ry(torso angle)
+    tilt[:3, :3] = [[c, 0.0, n], [0.0, 1.0, 0.0], [-n, 0.0, c]]       # Ry: torso -> world
     commands += [mc.SetTransform(tilt, Path((root,))) for root in ("lift", "body")]
     hands = arm.hand_positions(q_chain)
     mirrored_hands = hands * np.array([1.0, -1.0, 1.0]) + np.array([0.0, 2 * midline, 0.0])
