@@ -77,9 +77,9 @@ def _time_split(stats: dict, solve_s: float) -> dict:
 
 class OptimalControlProblem:
     def __init__(self, dynamics: SymbolicDynamics, intervals: int, scheme: str = "hermite-simpson",
-                 form: str = "implicit", symbolic: str = "SX", max_iterations: int = 3000):
+                 form: str = "implicit", max_iterations: int = 3000):
         self.ipopt_options = dict(IPOPT_OPTIONS, **{"ipopt.max_iter": int(max_iterations)})
-        self._sym = {"SX": ca.SX.sym, "MX": ca.MX.sym}[symbolic]
+        self._sym = ca.SX.sym       # a pure SX graph: the fastest exact Hessian here
         if intervals < 2:
             raise ValueError(f"need at least 2 intervals, got {intervals}")
         if form not in DYNAMICS_FORMS:
@@ -206,9 +206,9 @@ class OptimalControlProblem:
         """Create the IPOPT solver over one decision vector w (knot-major, so the KKT
         matrix is banded) and one parameter vector p.
 
-        Terms were written on separate symbols X, U and named parameters; wrapping them
-        in a function and calling it on slices of w and p makes that valid for both SX
-        (where the call is inlined) and MX.
+        Terms were written on separate symbols X, U, E and named parameters; wrapping
+        them in a function and calling it on slices of w and p (SX inlines the call)
+        gives the single decision and parameter vectors nlpsol needs.
         """
         start = time.perf_counter()
         names = list(self._parameters)
@@ -234,9 +234,6 @@ class OptimalControlProblem:
         self._solver, self._cost_function = solver, cost_function
         self.build_s, self.compiled = load_s, True
         return self
-
-    def constraint_names(self):
-        return [block.name for block in self._constraints]
 
     @property
     def _block(self) -> int:

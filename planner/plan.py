@@ -5,7 +5,6 @@ algorithms, not read back from the NLP, so a plan also checks the solver.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -235,7 +234,3 @@ def describe_violation(name: str, time_s: float, amount: float, unit: str) -> st
     if unit == "m":
         return f"{name} at t={time_s:.2f} s, {100 * amount:.2g} cm"
     return f"{name} at t={time_s:.2f} s, {amount:.2g} {unit}".rstrip()
-
-
-def degrees(angle_rad: float | None) -> float | None:
-    return None if angle_rad is None else math.degrees(angle_rad)
