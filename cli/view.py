@@ -52,8 +52,12 @@ def serve(plan, seconds=None, stream=None) -> int:
     """Show the plan on a looping animation; stop the server on exit and on signals."""
     import zmq
     from planner.viz import LiveViewer, VizError, plan_scene
+    from planner.exercise import ExerciseError
     stream = stream or sys.stdout
-    commands = plan_scene(plan)
+    try:
+        commands = plan_scene(plan)
+    except ExerciseError as error:
+        raise UserError(f"the plan's exercise cannot be drawn: {error}") from None
     previous = {sig: signal.signal(sig, _interrupt) for sig in (signal.SIGTERM, signal.SIGHUP)}
     viewer = None
     try:

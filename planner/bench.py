@@ -158,6 +158,7 @@ def plan(subject, settings: PlanSettings = PlanSettings()) -> report.Plan:
     nlp_build_s = time.perf_counter() - t0
     weights = settings.weights or settings.exercise.weights or default_weights(subject, arm)
     start_yaw = resolve_start_yaw(arm, settings)
+    _check_start_above_floor(settings, arm, start_yaw)
     solution = problem.ocp.solve(_parameters(arm, settings, weights),
                                  *_bounds(arm, settings, start_yaw),
                                  *initial_guess(arm, settings, start_yaw),
@@ -211,13 +212,15 @@ def _check_settings(settings: PlanSettings, arm: ArmModel) -> None:
                             f"got {settings.duration} s")
     _check_poses_in_range(settings, arm)
     _check_reachable_in_time(settings, arm)
-    if settings.weights is not None:
-        if len(settings.weights) != arm.nq:
+    weights = settings.weights or settings.exercise.weights
+    if weights is not None:
+        origin = "" if settings.weights else f" (from exercise '{settings.exercise.name}')"
+        if len(weights) != arm.nq:
             raise PlanningError(f"Model {arm.model_name} needs {arm.nq} weights "
-                                f"({', '.join(arm.joint_names)}), got {len(settings.weights)}")
-        if any(not (w > 0 and math.isfinite(w)) for w in settings.weights):
-            raise PlanningError(f"weights must be positive numbers, got {settings.weights}")
-    if arm.layout.planar and (settings.grip not in (None, "free")
+                                f"({', '.join(arm.joint_names)}), got {len(weights)}{origin}")
+        if any(not (w > 0 and math.isfinite(w)) for w in weights):
+            raise PlanningError(f"weights must be positive numbers, got {weights}{origin}")
+    if arm.layout.planar and (settings.grip_choice not in ("free", 100, 100.0)
                               or settings.start_yaw_rad is not None):
         raise PlanningError(f"Model {arm.model_name} is planar: its grip is the shoulder "
                             "width (100 %); use Model B to set a grip")
@@ -237,6 +240,17 @@ def _check_reachable_in_time(settings: PlanSettings, arm: ArmModel) -> None:
                     f"{name} must turn {math.degrees(travel):.1f} deg; at its velocity limit "
                     f"({v_max[arm.chain_index(name)]:g} rad/s) that takes at least {fastest:.2f} s, "
                     f"so a {settings.duration:g} s lift is impossible")
+
+
+def _check_start_above_floor(settings: PlanSettings, arm: ArmModel, start_yaw) -> None:
+    floor = settings.exercise.elbow_floor_m
+    if floor is None:
+        return
+    q = start_pose(arm, settings.exercise, start_yaw or 0.0)
+    elbow_z = arm.frame_placements(q, "forearm")[0, 2, 3]
+    if elbow_z < floor - 1e-9:
+        raise PlanningError(f"exercise '{settings.exercise.name}': the start pose puts the elbow "
+                            f"{100 * (floor - elbow_z):.1f} cm below the floor for this arm")
 
 
 def _check_poses_in_range(settings: PlanSettings, arm: ArmModel) -> None:

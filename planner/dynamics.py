@@ -272,8 +272,8 @@ class SymbolicDynamics:
     topology: Topology
     forward_dynamics: ca.Function    # (q, v, tau, model) -> a
     inverse_dynamics: ca.Function    # (q, v, a, model) -> tau
-    hand_position: ca.Function       # (q, model) -> p (world frame, m)
-    joint_positions: ca.Function     # (q, model) -> 3 x nq joint origins (world frame, m)
+    hand_position: ca.Function       # (q, model) -> p (base frame = torso frame, m)
+    joint_positions: ca.Function     # (q, model) -> 3 x nq joint origins (base frame, m)
     backend: str
 
 

@@ -106,7 +106,8 @@ class Exercise:
         check_mapping(data, _FIELDS, _REQUIRED, source, "exercise", ExerciseError)
         text = lambda key: _text(data, key, source)
         values = {"name": text("name"), "description": text("description"),
-                  "start_pose": _frozen(_pose(data["start_pose_deg"], "start_pose_deg", source)),
+                  "start_pose": _frozen(_full_pose(data["start_pose_deg"], "start_pose_deg",
+                                                   source)),
                   "torso_angle_rad": math.radians(_number(data, "torso_angle_deg", source,
                                                           -60.0, 100.0, 0.0)),
                   "bar": _flag(data, "bar", source),
@@ -114,11 +115,14 @@ class Exercise:
                   "duration_s": _number(data, "duration_s", source, 0.2, 60.0, 2.0)}
         end = data.get("end_pose", "arm-vertical")
         if end != "arm-vertical":
-            values["end_pose"] = _frozen(_pose(end, "end_pose", source))
+            values["end_pose"] = _frozen(_full_pose(end, "end_pose", source))
         if data.get("grip_pct") is not None:
             values["grip_pct"] = _number(data, "grip_pct", source, 50.0, 300.0, None)
         if data.get("elbow_floor_m") is not None:
             values["elbow_floor_m"] = _number(data, "elbow_floor_m", source, -0.5, 0.5, None)
+            if values["torso_angle_rad"] != 0.0:
+                raise ExerciseError(f"{source}: elbow_floor_m is a floor under a lying torso; "
+                                    "it needs torso_angle_deg 0")
         if data.get("weights") is not None:
             weights = data["weights"]
             if (not isinstance(weights, list) or not weights
@@ -157,9 +161,21 @@ def _flag(data, key, source) -> bool:
     return value
 
 
+def _full_pose(value, key, source) -> dict:
+    """A pose with the shoulder pitch and elbow given (the wrist defaults to 0)."""
+    pose = _pose(value, key, source)
+    missing = [j for j in ("shoulder_pitch", "elbow") if j not in pose]
+    if missing:
+        raise ExerciseError(f"{source}: {key} must give {' and '.join(missing)}")
+    pose.setdefault("wrist", 0.0)
+    return pose
+
+
 def _pose(value, key, source) -> dict:
     if not isinstance(value, dict) or not value:
-        raise ExerciseError(f"{source}: field '{key}' must map joint names to angles in degrees")
+        extra = " (or 'arm-vertical')" if key == "end_pose" else ""
+        raise ExerciseError(f"{source}: field '{key}' must map joint names to angles in "
+                            f"degrees{extra}")
     pose = {}
     for joint, angle in value.items():
         if joint not in JOINTS:

@@ -12,7 +12,8 @@ def _pyplot():
 
 
 # Paths are in the world frame: x horizontal (towards the feet when lying), z up.
-AXIS_LABELS = {0: "x, horizontal, towards the feet (cm)", 1: "y, lateral (cm)", 2: "z, up (cm)"}
+# (x points to the feet on a bench, forward from the chest when upright)
+AXIS_LABELS = {0: "x, horizontal (cm)", 1: "y, lateral (cm)", 2: "z, up (cm)"}
 PROJECTIONS = (("side view (x-z)", 0, 2), ("top view (x-y)", 0, 1), ("front view (y-z)", 1, 2))
 
 

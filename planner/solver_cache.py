@@ -30,7 +30,7 @@ COST_FUNCTION = "cost_terms"
 # (1.3 ms). The compile happens once per problem shape and machine.
 OPTIMIZE_LEVELS = (0, 1)
 DEFAULT_OPTIMIZE = 1
-_SOURCES = ("ocp.py", "bench.py", "dynamics.py", "transcription.py")
+_SOURCES = ("ocp.py", "bench.py", "dynamics.py", "transcription.py", "terms.py")
 
 
 class CacheError(RuntimeError):

@@ -124,7 +124,7 @@ UPRIGHT_RAD = np.radians(60.0)     # from here on the lifter sits: no bench, no 
 
 
 def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray,
-                   torso_angle_rad: float = 0.0) -> list:
+                   torso_angle_rad: float = 0.0, bar: bool = True) -> list:
     """All Meshcat commands that draw and animate the lift (joint order: chain). Poses
     are in the torso frame; the whole scene is turned by the torso's angle."""
     s = arm.subject
@@ -145,11 +145,13 @@ def scene_commands(arm, q_chain: np.ndarray, time_s: np.ndarray,
                                      Path(("lift", "mirror", node))))
         tracks[("lift", "arm", node)] = placements
         tracks[("lift", "mirror", node)] = np.array([_reflect(T, midline) for T in placements])
-    bar_centres = 0.5 * (hands + mirrored_hands)
-    tracks[("lift", "bar")] = np.array([_translation(c) for c in bar_centres])
-    commands.append(_set_object(mg.Mesh(mg.Cylinder(BAR_LENGTH_M, BAR_RADIUS_M),
-                                         mg.MeshPhongMaterial(color=BAR_COLOR, reflectivity=0.8)),
-                                 Path(("lift", "bar"))))
+    if bar:                                       # dumbbell presses have none
+        bar_centres = 0.5 * (hands + mirrored_hands)
+        tracks[("lift", "bar")] = np.array([_translation(c) for c in bar_centres])
+        commands.append(_set_object(mg.Mesh(mg.Cylinder(BAR_LENGTH_M, BAR_RADIUS_M),
+                                            mg.MeshPhongMaterial(color=BAR_COLOR,
+                                                                 reflectivity=0.8)),
+                                    Path(("lift", "bar"))))
     for name, path in (("arm", hands), ("mirror", mirrored_hands)):
         commands.append(_set_object(mg.Line(mg.PointsGeometry(path.T.astype(np.float32)),
                                              mg.LineBasicMaterial(color=PATH_COLOR)),
@@ -293,10 +295,12 @@ def plan_scene(plan) -> list:
     """The scene of a Plan (also one read back from plan.json)."""
     from .model import ArmModel
     from .subject import Subject
-    from .exercise import Exercise
-    exercise = Exercise.from_mapping(plan.settings["exercise"], source="plan.json")
+    from .exercise import Exercise, flat_bench
+    saved = plan.settings.get("exercise")
+    exercise = flat_bench() if saved is None else Exercise.from_mapping(saved, source="plan.json")
     arm = ArmModel.build(Subject(**plan.subject), plan.model, plan.inertia, exercise)
-    return scene_commands(arm, arm.from_study(plan.q_rad), plan.time_s, exercise.torso_angle_rad)
+    return scene_commands(arm, arm.from_study(plan.q_rad), plan.time_s, exercise.torso_angle_rad,
+                          bar=exercise.bar)
 
 
 def plan_title(plan) -> str:

@@ -1,7 +1,7 @@
 """Exercises as data: every shipped exercise plans, the physics is sensible, a user's
 own exercise file works, bad files are refused clearly, and the planner runs a robot."""
 import json
-import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -37,14 +37,17 @@ def test_each_exercise_plans_for_the_average_subject(plans, name):
     assert p.settings["exercise"]["name"] == name
 
 
-def test_end_pose_is_arm_vertical_in_the_world(plans):
-    for name in ("flat-bench", "incline-30", "overhead-press"):
-        angle = builtin(name).torso_angle_rad
-        arm = ArmModel.build(study_subject(), "B", "study", builtin(name))
-        hand = arm.hand_positions(arm.from_study(plans[name].q_rad[-1]))[0]
-        # Back to the world: the hand is straight above the shoulder.
-        world_x = hand[0] * math.cos(angle) + hand[2] * math.sin(angle)
-        assert abs(world_x) < 1e-6 and abs(hand[1]) < 0.4
+def test_hand_paths_are_reported_in_the_world(plans):
+    """Arm vertical at the end means the hand straight above the shoulder in the world
+    (z up), whatever the torso angle; the overhead press starts at shoulder height."""
+    s = study_subject()
+    for name in ("flat-bench", "incline-30", "incline-45", "decline-15", "overhead-press"):
+        end = plans[name].hand_path_m[-1]
+        assert abs(end[0]) < 1e-6, name
+        assert np.hypot(end[0], end[2]) == pytest.approx(
+            np.sqrt((s.upper_arm_m + s.forearm_m) ** 2 - end[1] ** 2), rel=1e-9), name
+    start = plans["overhead-press"].hand_path_m[0]
+    assert abs(start[2]) < 0.05 and start[0] > 0.05      # in front, near shoulder height
 
 
 def test_incline_loads_the_shoulder_more_than_the_flat_bench():
@@ -82,13 +85,16 @@ def test_close_grip_is_inside_the_shoulders(plans):
 
 def test_dumbbells_free_the_hands_so_the_optimum_cannot_be_worse(plans):
     dumbbell, barbell = plans["dumbbell-bench"], plans["flat-bench"]
-    assert "hand on bar" not in [v[0] for v in dumbbell.violations]
+    lateral = np.abs(dumbbell.hand_path_m[:, 1] - dumbbell.hand_path_m[0, 1]).max()
+    assert lateral > 0.02                      # well beyond the bar's 1 cm band
     assert dumbbell.objective <= barbell.objective + 1e-6
 
 
 def test_the_study_is_unchanged_by_the_exercise_machinery():
-    p = plan(study_subject(), PlanSettings(model="A"))
-    assert (round(p.effort_Nms["shoulder_pitch"], 2), round(p.effort_Nms["elbow"], 2)) == (5.79, 0.90)
+    """B1.1 to 1e-6 against the values measured before exercises existed."""
+    p = plan(study_subject(), PlanSettings(start_yaw_rad=0.0))
+    assert [p.effort_Nms[j] for j in p.joints] == pytest.approx(
+        [0.0029743090, 5.7839799904, 0.9019629973], rel=1e-6)
 
 
 def test_a_user_written_exercise_file(tmp_path, capsys):
@@ -124,6 +130,8 @@ GOOD = {"name": "x", "description": "d", "start_pose_deg": {"shoulder_pitch": -2
     ({"end_pose": "straight"}, "must map joint names"),
     ({"weights": [1, -1, 1]}, "list of positive numbers"),
     ({"name": ""}, "non-empty text"),
+    ({"start_pose_deg": {"elbow": 100}}, "must give shoulder_pitch"),
+    ({"elbow_floor_m": -0.08, "torso_angle_deg": 30}, "needs torso_angle_deg 0"),
 ])
 def test_bad_exercise_definitions(change, message):
     with pytest.raises(ExerciseError, match=message):
@@ -153,3 +161,21 @@ def test_the_planner_presses_with_a_robot_arm():
     assert result.max_line_deviation_m < 0.005                               # straight
     assert result.max_collocation_error < 1e-6
     assert np.all(np.isfinite(list(result.effort_Nms.values())))
+
+
+def test_exercise_settings_checked_against_the_model():
+    wrong_weights = Exercise.from_mapping({**GOOD, "weights": [1, 1]})
+    with pytest.raises(PlanningError, match="needs 3 weights .*from exercise 'x'"):
+        plan(study_subject(), PlanSettings(exercise=wrong_weights))
+    with pytest.raises(PlanningError, match="planar"):
+        plan(study_subject(), PlanSettings(model="A", exercise=builtin("close-grip-bench")))
+    long_arm = study_subject(upper_arm_m=0.45)
+    with pytest.raises(PlanningError, match="below the floor"):
+        plan(long_arm, PlanSettings(exercise=builtin("floor-press"), grip=100.0))
+
+
+def test_plans_saved_before_exercises_still_draw(plans):
+    from planner.viz import plan_scene
+    old = plans["flat-bench"]
+    settings = {k: v for k, v in old.settings.items() if k != "exercise"}
+    assert plan_scene(replace(old, settings=settings))
