@@ -14,6 +14,8 @@ import casadi as ca
 import numpy as np
 
 from . import plan as report
+import urdf
+
 from . import solver_cache, terms
 from .exercise import Exercise, flat_bench
 from .model import ArmModel, dynamics_for
@@ -181,9 +183,12 @@ def problem_shape(arm: ArmModel, settings: PlanSettings) -> tuple:
             settings.dynamics_form, settings.max_iterations)
 
 
-def start_yaw_guesses(k: int) -> list[float]:
-    """K yaw guesses spread evenly inside the yaw range (0, 90 deg), for multi-start."""
-    return [math.radians(90.0 * (i + 1) / (k + 1)) for i in range(k)]
+def start_yaw_guesses(k: int, exercise: Exercise | None = None) -> list[float]:
+    """K yaw guesses spread evenly inside the yaw range (the formulation's 0-90 deg, or
+    the exercise's), for multi-start."""
+    low, high = (exercise.limits() if exercise else {}).get(
+        YAW, urdf.generator.RANGE_OF_MOTION_RAD[YAW])
+    return [low + (high - low) * (i + 1) / (k + 1) for i in range(k)]
 
 
 def plan_until_solved(subject, settings: PlanSettings = PlanSettings(),
@@ -193,7 +198,7 @@ def plan_until_solved(subject, settings: PlanSettings = PlanSettings(),
     result = plan(subject, settings)
     if result.status == "solved" or not has_free_start_yaw(settings):
         return result
-    for guess in start_yaw_guesses(extra_starts):
+    for guess in start_yaw_guesses(extra_starts, settings.exercise):
         result = plan(subject, replace(settings, yaw_guess_rad=guess))
         if result.status == "solved":
             break

@@ -172,7 +172,7 @@ def run_study(tests, starts: int = 0, on_result=None) -> tuple[list[StudyResult]
     for test in tests:
         result = StudyResult(test, plan(test.subject, test.settings))
         if test.free_start_yaw:
-            for guess in start_yaw_guesses(starts):
+            for guess in start_yaw_guesses(starts, test.settings.exercise):
                 result.starts.append((guess, plan(test.subject,
                                                   replace(test.settings, yaw_guess_rad=guess))))
         results.append(result)

@@ -179,3 +179,10 @@ def test_plans_saved_before_exercises_still_draw(plans):
     old = plans["flat-bench"]
     settings = {k: v for k, v in old.settings.items() if k != "exercise"}
     assert plan_scene(replace(old, settings=settings))
+
+
+def test_multistart_guesses_follow_the_exercise_yaw_range():
+    from planner.bench import start_yaw_guesses
+    assert [round(math.degrees(g)) for g in start_yaw_guesses(2)] == [30, 60]
+    close = [math.degrees(g) for g in start_yaw_guesses(4, builtin("close-grip-bench"))]
+    assert min(close) < 0 and max(close) < 90
