@@ -1,6 +1,7 @@
 """Exercises as data: every shipped exercise plans, the physics is sensible, a user's
 own exercise file works, bad files are refused clearly, and the planner runs a robot."""
 import json
+import math
 from dataclasses import replace
 
 import numpy as np
