@@ -274,7 +274,6 @@ class SymbolicDynamics:
     inverse_dynamics: ca.Function    # (q, v, a, model) -> tau
     hand_position: ca.Function       # (q, model) -> p (base frame = torso frame, m)
     joint_positions: ca.Function     # (q, model) -> 3 x nq joint origins (base frame, m)
-    backend: str
 
 
 def build_dynamics(topology: Topology) -> SymbolicDynamics:
@@ -291,5 +290,4 @@ def build_dynamics(topology: Topology) -> SymbolicDynamics:
                        [frame_position_expr(topology, params, q)], ["q", "model"], ["p"])
     origins = ca.Function("joint_positions", [q, params],
                           [joint_positions_expr(topology, params, q)], ["q", "model"], ["p"])
-    return SymbolicDynamics(topology, fd, inv, hand, origins,
-                            backend="planner.dynamics (SX RNEA/ABA)")
+    return SymbolicDynamics(topology, fd, inv, hand, origins)

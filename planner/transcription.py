@@ -13,7 +13,6 @@ class Transcription:
     NLP carries the state rates at knots (and midpoints) as variables and imposes the
     dynamics by inverse dynamics; `defect_from_rates` is then linear in the variables."""
     name: str
-    order: int
     uses_midpoint: bool
 
     def defect(self, f, x0, x1, u0, u1, dt, f0=None, f1=None):
@@ -37,9 +36,8 @@ class Transcription:
 
 
 class HermiteSimpson(Transcription):
-    """Compressed Hermite-Simpson (formulation, "Transcription and solver")."""
+    """Compressed Hermite-Simpson (formulation, "Transcription and solver"); fourth order."""
     name = "hermite-simpson"
-    order = 4
     uses_midpoint = True
     resimulation_tolerance = 1e-3     # rad, rad/s per interval (see planner.plan)
 
@@ -56,7 +54,6 @@ class HermiteSimpson(Transcription):
 class Trapezoidal(Transcription):
     """Trapezoidal collocation: cheaper, second order; a cross-check of Hermite-Simpson."""
     name = "trapezoidal"
-    order = 2
     uses_midpoint = False
     resimulation_tolerance = 1e-2
 
