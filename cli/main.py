@@ -129,6 +129,10 @@ def add_settings_arguments(parser) -> None:
                         default="hermite-simpson", help="collocation scheme")
     parser.add_argument("--max-iterations", type=positive(int), default=3000, metavar="K",
                         help="IPOPT iteration limit (default 3000, the study's)")
+    parser.add_argument("--no-refine", action="store_true",
+                        help="do not re-solve on a finer mesh a plan that fails only the "
+                             "re-simulation check (by default it is re-solved once, with up "
+                             "to twice the intervals)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -165,7 +169,7 @@ def settings_from_args(args, subject=None):
                         exercise=read_exercise(args.exercise),
                         hand_on_bar=args.hand_on_bar, inertia=args.inertia, weights=args.weights,
                         intervals=args.intervals, duration_s=args.duration, scheme=args.scheme,
-                        max_iterations=args.max_iterations)
+                        max_iterations=args.max_iterations, refine=not args.no_refine)
 
 
 def run_plan(argv) -> int:
@@ -212,6 +216,8 @@ def _report_failure(result, out_dir, args) -> int:
     write_folder(out_dir, {"plan.json": plan_files(result, {})["plan.json"]}, force=args.force)
     lines = [f"plan-lift: no valid plan for {result.subject['name']}: "
              + "; ".join(result.warnings)]
+    if "refinement" in result.solver:
+        lines.append("  refined mesh: " + refinement_line(result.solver["refinement"]))
     if result.violations:
         lines.append("  most violated: " + "; ".join(describe_violation(*v)
                                                      for v in result.violations[:3]))
@@ -249,6 +255,8 @@ def summary(plan, out_dir, n_figures: int) -> str:
     if "starts" in solver:
         lines.append(f"  starts          best of {len(solver['starts'])} initial guesses; all "
                      f"starts took {solver['all_starts_solve_s']:.2f} s")
+    if "refinement" in solver:
+        lines.append("  refined mesh    " + refinement_line(solver["refinement"]))
     lines.append(f"  collocation     max error {plan.max_collocation_error:.1e}")
     for flag in plan.bound_flags:
         lines.append(f"  on a bound      {flag}")
@@ -257,6 +265,16 @@ def summary(plan, out_dir, n_figures: int) -> str:
     lines.append(f"  wrote           {out_dir}/ (plan.json, trajectory.csv, URDF, "
                  f"{n_figures} figures, animation.html)")
     return "\n".join(lines)
+
+
+def refinement_line(refinement: dict) -> str:
+    r = refinement
+    fine = (f"re-solved on {r['to_intervals']} intervals: {r['fine_status']}, re-simulation "
+            f"error {r['fine_max_resimulation_error']:.1e}, solve {r['fine_solve_s']:.1f} s "
+            f"(NLP build {r['fine_build_s']:.1f} s)")
+    if r["kept"] == "coarse":
+        fine += "; the coarse plan is kept"
+    return f"{r['reason']}; {fine}"
 
 
 def _strength_lines(plan) -> list:

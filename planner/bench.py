@@ -22,6 +22,7 @@ from . import solver_cache, strength, terms
 from .exercise import Exercise, flat_bench
 from .model import ArmModel, dynamics_for, side_of
 from .ocp import OptimalControlProblem
+from .transcription import transcription
 
 # Boundary poses come from the exercise (planner/exercises/flat-bench.yaml is the
 # formulation's). The end yaw is always free; the start yaw is fixed or free depending
@@ -78,6 +79,9 @@ class PlanSettings:
     starts: int = DEFAULT_STARTS
     # Start flare (deg, Model C): a fixed value, or None for free.
     start_flare_deg: float | None = None
+    # A plan that converged but fails only the re-simulation check is re-solved once on
+    # a finer mesh (see refined_intervals); off for the study and for cost-curve points.
+    refine: bool = False
 
     @property
     def duration(self) -> float:
@@ -214,6 +218,8 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
              for i, g in enumerate(guesses)]
     solved = [p for p in plans if p.status == "solved"]
     best = min(solved, key=lambda p: p.objective) if solved else plans[0]
+    if not solved and settings.refine:
+        best = _refine(subject, settings, plans, solve_one) or best
     if len(plans) > 1:
         best.solver["starts"] = [
             {"yaw_guess_deg": math.degrees(g or 0.0), "status": p.status,
@@ -226,6 +232,47 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
             best.bound_flags.append(f"starts reached different optima (objectives "
                                     f"{min(spread):.4f}-{max(spread):.4f}); the best is kept")
     return best
+
+
+def _refine(subject, settings: PlanSettings, plans: list, solve_one):
+    """The best converged plan whose only fault is its re-simulation error, re-solved on
+    a finer mesh from its own trajectory. A fast transient (a loaded or injured arm
+    leaving the start pose quickly) can be too short for the mesh: the collocation is
+    met at the knots but the motion between them is not what the dynamics give. Returns
+    the finer plan when it is solved, else the coarse one, each saying what was tried
+    (`solver['refinement']`); None when no plan is worth refining."""
+    converged = [p for p in plans if p.solver["success"]
+                 and all(v[2] <= CONSTRAINT_TOLERANCE for v in p.violations)
+                 and p.max_resimulation_error > p.resimulation_tolerance]
+    if not converged:
+        return None
+    coarse = min(converged, key=lambda p: p.objective)
+    intervals = refined_intervals(settings, coarse.max_resimulation_error,
+                                  coarse.resimulation_tolerance)
+    fine = solve_one(subject, replace(settings, intervals=intervals, starts=1), coarse)
+    kept = fine if fine.status == "solved" else coarse
+    kept.solver["refinement"] = {
+        "reason": f"re-simulation error {coarse.max_resimulation_error:.2e} on "
+                  f"{settings.intervals} intervals exceeds {coarse.resimulation_tolerance:.0e}",
+        "from_intervals": settings.intervals, "to_intervals": intervals,
+        "coarse_objective": coarse.objective, "fine_status": fine.status,
+        "fine_max_resimulation_error": fine.max_resimulation_error,
+        "fine_warnings": list(fine.warnings), "fine_solve_s": fine.solver["solve_s"],
+        "fine_build_s": fine.solver["build_s"], "kept": "fine" if kept is fine else "coarse"}
+    return kept
+
+
+# Refinement aims a little below the tolerance, and at most doubles the mesh (the NLP's
+# size, build time and solve time grow with it).
+REFINE_MARGIN, MAX_REFINE_FACTOR = 1.1, 2.0
+
+
+def refined_intervals(settings: PlanSettings, error: float, tolerance: float) -> int:
+    """The interval count (a multiple of 10) that brings a re-simulation error down to
+    the tolerance, with the scheme's error falling as dt**order."""
+    order = transcription(settings.scheme).order
+    factor = min(MAX_REFINE_FACTOR, REFINE_MARGIN * (error / tolerance) ** (1.0 / order))
+    return min(MAX_INTERVALS, int(math.ceil(settings.intervals * max(factor, 1.0) / 10.0) * 10))
 
 
 def _yaw_guesses(settings: PlanSettings) -> list:
@@ -252,7 +299,7 @@ def plan_once(subject, settings: PlanSettings = PlanSettings(), warm_start=None)
     solution = problem.ocp.solve(nlp_parameters(arm, settings, weights),
                                  *state_bounds(arm, settings, start_yaw),
                                  *(initial_guess(arm, settings, start_yaw) if warm_start is None
-                                   else trajectory_guess(arm, warm_start)),
+                                   else trajectory_guess(arm, warm_start, settings.intervals + 1)),
                                  _constraint_bounds(arm, settings, start_yaw))
     timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
                "nlp_build_s": nlp_build_s, "nlp_compiled": problem.ocp.compiled,
@@ -509,10 +556,12 @@ def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw):
     return x, np.zeros((knots, arm.nq))
 
 
-def trajectory_guess(arm: ArmModel, warm: report.Plan):
-    """A plan's own trajectory as the initial guess (chain order)."""
-    x = np.hstack([arm.from_study(warm.q_rad), arm.from_study(warm.v_rad_s)])
-    return x, arm.from_study(warm.tau_Nm)
+def trajectory_guess(arm: ArmModel, warm: report.Plan, knots: int):
+    """A plan's own trajectory as the initial guess (chain order), resampled onto `knots`
+    evenly spaced knots when its mesh differs (a refined re-solve starts from a coarser
+    plan)."""
+    q, v, tau = (report.resample(series, knots) for series in (warm.q_rad, warm.v_rad_s, warm.tau_Nm))
+    return np.hstack([arm.from_study(q), arm.from_study(v)]), arm.from_study(tau)
 
 
 def _constraint_bounds(arm: ArmModel, settings: PlanSettings, start_yaw) -> dict:

@@ -160,10 +160,10 @@ def plan_bimanual(subject, settings: PlanSettings, warm_start=None) -> report.Pl
                       gravity=np.array(settings.exercise.gravity_in_torso_frame()))
     lead = lead_side(subject)
     holds_pose = lambda joint: joint.startswith(lead) or not subject.asymmetric
+    x, u, w = (_guess(arm, settings) if warm_start is None
+               else warm_start_guess(arm, warm_start, settings.intervals + 1))
     solution = problem.ocp.solve(parameters, *bench.state_bounds(arm, settings, None, holds_pose),
-                                 *(_guess(arm, settings) if warm_start is None
-                                   else bench.trajectory_guess(arm, warm_start)),
-                                 _constraint_bounds(arm, settings))
+                                 x, u, _constraint_bounds(arm, settings), guess_wrench=w)
     timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
                "nlp_build_s": nlp_build_s, "nlp_compiled": False,
                "nlp_first_build_s": problem.ocp.build_s}
@@ -181,7 +181,9 @@ def lead_side(subject) -> str:
 
 def _guess(arm, settings):
     """Both arms as the one-arm study guess; the start yaw that gives the set grip, or,
-    when the grip is free, the multi-start's yaw guess (the narrow grip first)."""
+    when the grip is free, the multi-start's yaw guess (the narrow grip first). The bar
+    starts held still: each hand carries half its weight and the torques hold the arms
+    and bar against gravity (a guess the bar's dynamics accept, unlike zero forces)."""
     knots = settings.intervals + 1
     yaw = settings.yaw_guess_rad or 0.0
     if settings.grip_choice != "free":
@@ -191,7 +193,23 @@ def _guess(arm, settings):
     q = np.linspace(bench.start_pose(arm, settings.exercise, yaw),
                     bench.end_pose(arm, settings.exercise, yaw / 2), knots)
     x = np.hstack([q, np.zeros_like(q)])
-    return x, np.zeros((knots, arm.nq))
+    return (x, *_static_hold(arm, q, settings.exercise.gravity_in_torso_frame()))
+
+
+def _static_hold(arm, q, gravity) -> tuple[np.ndarray, np.ndarray]:
+    """Joint torques and hand forces (knots x joints, knots x 4) that hold the arms and the
+    bar still at each pose in q, the bar's weight split evenly between the hands."""
+    share = 0.5 * arm.subject.bar_load_kg * np.asarray(gravity, float)[list(FORCE_ROWS)]
+    w = np.tile(share, (len(q), 2))
+    hold = lambda qk, wk: (pin.computeGeneralizedGravity(arm.pin_model, arm._data, qk)
+                           - _contact_tau(arm, qk, wk))
+    return np.array([hold(qk, wk) for qk, wk in zip(q, w)]), w
+
+
+def warm_start_guess(arm, warm: report.Plan, knots: int):
+    """A two-arm plan's trajectory and hand forces as the initial guess (on `knots`)."""
+    return (*bench.trajectory_guess(arm, warm, knots),
+            report.resample(warm.bar["hand_forces_N"], knots))
 
 
 def _constraint_bounds(arm, settings) -> dict:

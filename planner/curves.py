@@ -29,6 +29,9 @@ def with_cost_curves(result, subject, settings: PlanSettings):
     better plan when a curve point beat the free-grip solve (see _adopt_better_point)."""
     if not has_free_start_yaw(settings):
         return result
+    # The curve's points are solved on the plan's own mesh (it may have been refined) and
+    # are not refined one by one: a failing point is reported as failed.
+    settings = replace(settings, intervals=len(result.time_s) - 1, refine=False)
     grip = _grip_curve(subject, settings, result)
     flare = _flare_curve(subject, settings, result) if settings.model == "C" else None
     result = _adopt_better_point(result, subject, settings, [c for c in (grip, flare) if c])

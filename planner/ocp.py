@@ -95,6 +95,7 @@ class OptimalControlProblem:
         self.form = form
         self.dynamics = dynamics
         self.nw, self._wrench_torques = wrench_size, wrench_torques
+        self._wrench_torque_numeric = None
         self.transcription = transcription(scheme)
         self.N = intervals
         self.nq = dynamics.topology.nq
@@ -269,13 +270,14 @@ class OptimalControlProblem:
         return self.nx + self.nq + self.n_extra
 
     def solve(self, parameters: dict, state_bounds, control_bounds, guess_x, guess_u,
-              constraint_bounds: dict) -> OcpSolution:
+              constraint_bounds: dict, guess_wrench=None) -> OcpSolution:
         """Bounds are (low, high) arrays shaped like the variables: (N+1, nx), (N+1, nu).
 
         constraint_bounds: name -> (low, high), scalars or arrays broadcast to the block.
         The dynamics are always equalities. In the implicit form the accelerations are
         guessed from the state and torque guess by forward dynamics, so both forms start
-        from the same trajectory.
+        from the same trajectory. `guess_wrench` ((N+1, nw) at the knots; 0 if not given)
+        guesses the contact wrenches, whose torques then enter that forward dynamics.
         """
         if self._solver is None:
             self.build()
@@ -284,7 +286,7 @@ class OptimalControlProblem:
         lbx = self._pack_knots(state_bounds[0], control_bounds[0], extra_low)
         ubx = self._pack_knots(state_bounds[1], control_bounds[1], extra_high)
         guess_e = self._extra_guess(np.asarray(guess_x, float), np.asarray(guess_u, float),
-                                    parameters)
+                                    parameters, guess_wrench)
         x0 = np.clip(self._pack_knots(guess_x, guess_u, guess_e), lbx, ubx)
         lbg, ubg = self._pack_constraint_bounds(constraint_bounds)
         start = time.perf_counter()
@@ -313,23 +315,45 @@ class OptimalControlProblem:
                 low[-1, start:start + size] = high[-1, start:start + size] = 0.0
         return low, high
 
-    def _extra_guess(self, x, u, parameters):
-        """Accelerations consistent with the (x, u) guess, at knots and midpoints."""
+    def _extra_guess(self, x, u, parameters, wrench=None):
+        """Accelerations consistent with the (x, u, wrench) guess, at knots and midpoints;
+        the wrenches themselves (0 if not guessed), linear between knots."""
         if not self.n_extra:
             return np.zeros((self.N + 1, 0))
         model = np.asarray(parameters["model"], float)
         dt = float(np.asarray(parameters["dt"]).ravel()[0])
-        n, tr = self.nq, self.transcription
-        fd = lambda xs, us: np.array(self.dynamics.forward_dynamics.map(len(xs))(
-            xs[:, :n].T, xs[:, n:].T, us.T, model)).T
-        a = fd(x, u)
-        guess = np.zeros((self.N + 1, self.n_extra))      # wrenches guessed 0
-        guess[:, :n] = a
+        n, nw, tr = self.nq, self.nw, self.transcription
+        w = np.zeros((self.N + 1, nw)) if wrench is None else np.asarray(wrench, float)
+        if w.shape != (self.N + 1, nw):
+            raise ValueError(f"wrench guess has shape {w.shape}, expected {(self.N + 1, nw)}")
+
+        def fd(xs, us, ws):
+            tau = us.T
+            if nw:
+                tau = tau + np.array(self._wrench_torque_function().map(len(xs))(
+                    xs[:, :n].T, ws.T, model))
+            return np.array(self.dynamics.forward_dynamics.map(len(xs))(
+                xs[:, :n].T, xs[:, n:].T, tau, model)).T
+
+        guess = np.zeros((self.N + 1, self.n_extra))
+        guess[:, :n] = a = fd(x, u, w)
+        guess[:, n * self._mid:n * self._mid + nw] = w
         if tr.uses_midpoint:
             f = np.hstack([x[:, n:], a])
             xm = tr.midpoint_state(x[:-1], x[1:], f[:-1], f[1:], dt)
-            guess[:-1, n:2 * n] = fd(xm, tr.midpoint_control(u[:-1], u[1:]))
+            wm = 0.5 * (w[:-1] + w[1:])
+            guess[:-1, n:2 * n] = fd(xm, tr.midpoint_control(u[:-1], u[1:]), wm)
+            guess[:-1, 2 * n + nw:] = wm
         return guess
+
+    def _wrench_torque_function(self) -> ca.Function:
+        """(q, w, model) -> the joint torques of the contact wrenches, for numbers."""
+        if self._wrench_torque_numeric is None:
+            q, w = ca.SX.sym("q", self.nq), ca.SX.sym("w", self.nw)
+            model = ca.SX.sym("model", self.dynamics.topology.n_parameters)
+            self._wrench_torque_numeric = ca.Function(
+                "wrench_torques", [q, w, model], [self._wrench_torques(q, w, model)])
+        return self._wrench_torque_numeric
 
     def _pack_parameters(self, values: dict) -> np.ndarray:
         missing = set(self._parameters) - set(values)

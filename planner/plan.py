@@ -184,6 +184,16 @@ def _offsets_from_line(hand_path: np.ndarray) -> np.ndarray:
     return (hand_path - line)[:, :2]
 
 
+def resample(series, knots: int) -> np.ndarray:
+    """A (knots', n) series on evenly spaced knots, linearly interpolated onto `knots`
+    evenly spaced knots over the same time span (unchanged when knots' == knots)."""
+    series = np.asarray(series, float)
+    if len(series) == knots:
+        return series
+    old, new = np.linspace(0.0, 1.0, len(series)), np.linspace(0.0, 1.0, knots)
+    return np.column_stack([np.interp(new, old, column) for column in series.T])
+
+
 def path_deviation(hand_path: np.ndarray) -> float:
     """Largest horizontal distance (m) of the path from the straight start-end line."""
     return float(np.max(np.linalg.norm(_offsets_from_line(hand_path), axis=1)))

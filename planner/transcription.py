@@ -39,6 +39,7 @@ class HermiteSimpson(Transcription):
     """Compressed Hermite-Simpson (formulation, "Transcription and solver"); fourth order."""
     name = "hermite-simpson"
     uses_midpoint = True
+    order = 4                         # the error falls as dt**order
     resimulation_tolerance = 1e-3     # rad, rad/s per interval (see planner.plan)
 
     def midpoint_state(self, x0, x1, f0, f1, dt):
@@ -55,6 +56,7 @@ class Trapezoidal(Transcription):
     """Trapezoidal collocation: cheaper, second order; a cross-check of Hermite-Simpson."""
     name = "trapezoidal"
     uses_midpoint = False
+    order = 2
     resimulation_tolerance = 1e-2
 
     def defect_from_rates(self, x0, x1, f0, fm, f1, dt):

@@ -1,0 +1,98 @@
+"""Mesh refinement of plans that fail only the re-simulation check, resampled warm starts,
+and the two-arm initial guess that holds the bar still."""
+import subprocess
+import sys
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from planner.bench import PlanSettings, plan, refined_intervals
+from planner.bimanual import _static_hold
+from planner.model import ArmModel
+from planner.plan import resample
+from planner.subject import study_subject
+
+from .conftest import EXAMPLES
+
+
+def test_resample_keeps_the_ends_and_interpolates_linearly():
+    series = np.column_stack([np.linspace(0.0, 1.0, 11), np.linspace(0.0, 1.0, 11) ** 2])
+    fine = resample(series, 21)
+    assert fine.shape == (21, 2)
+    assert fine[0] == pytest.approx(series[0]) and fine[-1] == pytest.approx(series[-1])
+    assert fine[1, 0] == pytest.approx(0.05)                        # linear column: exact
+    assert fine[1, 1] == pytest.approx(0.5 * series[1, 1])          # between knots 0 and 1
+    assert np.array_equal(resample(series, 11), series)              # same mesh: unchanged
+
+
+def test_refined_intervals_follow_the_schemes_order():
+    hs = PlanSettings(intervals=100)
+    # Hermite-Simpson: error ~ dt^4, so 4.15x the tolerance needs 1.43x the intervals,
+    # 1.1x margin, rounded up to a multiple of 10.
+    assert refined_intervals(hs, 4.15e-3, 1e-3) == 160
+    assert refined_intervals(hs, 1e-1, 1e-3) == 200                 # at most twice
+    assert refined_intervals(PlanSettings(intervals=20, scheme="trapezoidal"), 2e-2, 1e-2) == 40
+
+
+def test_a_plan_failing_only_the_resimulation_check_is_refined_and_solved():
+    """Model A on 20 intervals converges but its re-simulation error is 2.9e-3 (> 1e-3);
+    the refined re-solve on 30 intervals meets it."""
+    coarse = plan(study_subject(), PlanSettings(model="A", intervals=20))
+    assert coarse.status == "failed" and coarse.solver["success"]
+    assert coarse.max_resimulation_error > coarse.resimulation_tolerance
+    fine = plan(study_subject(), PlanSettings(model="A", intervals=20, refine=True))
+    assert fine.status == "solved"
+    assert fine.settings["intervals"] == 30 and len(fine.time_s) == 31
+    assert fine.max_resimulation_error < fine.resimulation_tolerance
+    refinement = fine.solver["refinement"]
+    assert refinement["from_intervals"] == 20 and refinement["to_intervals"] == 30
+    assert refinement["kept"] == "fine"
+    assert refinement["coarse_objective"] == pytest.approx(coarse.objective)
+    # The same plan as a direct solve on 30 intervals.
+    direct = plan(study_subject(), PlanSettings(model="A", intervals=30))
+    assert fine.objective == pytest.approx(direct.objective, rel=1e-6)
+
+
+def test_a_refinement_that_still_fails_keeps_the_coarse_plan_and_says_so():
+    """10 intervals: 1.0e-1; even twice the mesh (2.9e-3) fails, so the answer stays
+    'failed', with both attempts reported."""
+    result = plan(study_subject(), PlanSettings(model="A", intervals=10, refine=True))
+    assert result.status == "failed" and len(result.time_s) == 11
+    refinement = result.solver["refinement"]
+    assert refinement["kept"] == "coarse" and refinement["to_intervals"] == 20
+    assert refinement["fine_status"] == "failed"
+    assert refinement["fine_max_resimulation_error"] > 1e-3
+
+
+def test_cli_refines_by_default_and_not_with_no_refine(tmp_path):
+    base = [sys.executable, "-m", "cli", str(EXAMPLES / "average.yaml"), "--model", "A",
+            "--intervals", "20", "--no-figures"]
+    run = subprocess.run(base + ["--out", str(tmp_path / "a")], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    assert "refined mesh    re-simulation error" in run.stdout and "N=30" in run.stdout
+    run = subprocess.run(base + ["--no-refine", "--out", str(tmp_path / "b")],
+                         capture_output=True, text=True)
+    assert run.returncode == 1
+    assert "re-simulation error" in run.stderr and "refined mesh" not in run.stderr
+
+
+def test_two_arm_guess_holds_arms_and_bar_still():
+    """The two-arm initial guess: each hand carries half the bar, and the torques with
+    the hands' forces give zero joint acceleration at rest (forward dynamics, Pinocchio)."""
+    subject = study_subject(bar_load_kg=40.0)
+    arm = ArmModel.build(subject, "B2", "anatomical")
+    q = np.array([[0.2, -0.3, 1.6] * 2, [0.5, 0.4, 0.9] * 2])
+    u, w = _static_hold(arm, q, arm.pin_model.gravity.linear)
+    assert w[:, 1] + w[:, 3] == pytest.approx(np.full(2, -40.0 * 9.81))   # bar's weight, down
+    data = arm.pin_model.createData()
+    for qk, uk, wk in zip(q, u, w):
+        pin.computeJointJacobians(arm.pin_model, data, qk)
+        pin.updateFramePlacements(arm.pin_model, data)
+        contact = np.zeros(arm.nq)
+        for i, hand in enumerate(arm.layout.hands):
+            J = pin.getFrameJacobian(arm.pin_model, data, arm.pin_model.getFrameId(hand),
+                                     pin.LOCAL_WORLD_ALIGNED)
+            contact += J[[0, 2]].T @ wk[2 * i:2 * i + 2]
+        a = pin.aba(arm.pin_model, data, qk, np.zeros(arm.nq), uk + contact)
+        assert np.abs(a).max() < 1e-9
