@@ -272,8 +272,8 @@ def refinement_line(refinement: dict) -> str:
     fine = (f"re-solved on {r['to_intervals']} intervals: {r['fine_status']}, re-simulation "
             f"error {r['fine_max_resimulation_error']:.1e}, solve {r['fine_solve_s']:.1f} s "
             f"(NLP build {r['fine_build_s']:.1f} s)")
-    if r["kept"] == "coarse":
-        fine += "; the coarse plan is kept"
+    if r["kept"] != "refined":
+        fine += f"; the plan on {r['from_intervals']} intervals is kept"
     return f"{r['reason']}; {fine}"
 
 

@@ -209,7 +209,9 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
     (a 3D model), else the plan of the study's initial guess. Each start's objective,
     status and solve time are kept in `plan.solver['starts']`: speed targets are per start.
     `warm_start` (a Plan of the same subject and model) replaces the first initial guess,
-    as cost curves do between neighbouring grips."""
+    as cost curves do between neighbouring grips. With `settings.refine` a start that
+    converged but failed only the re-simulation check is re-solved on a finer mesh when
+    it would beat the best solved start (see _refine)."""
     solve_one = plan_once
     if settings.model in urdf.BIMANUAL:
         from .bimanual import plan_bimanual as solve_one
@@ -218,8 +220,8 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
              for i, g in enumerate(guesses)]
     solved = [p for p in plans if p.status == "solved"]
     best = min(solved, key=lambda p: p.objective) if solved else plans[0]
-    if not solved and settings.refine:
-        best = _refine(subject, settings, plans, solve_one) or best
+    if settings.refine:
+        best = _refine(subject, settings, plans, best, solve_one)
     if len(plans) > 1:
         best.solver["starts"] = [
             {"yaw_guess_deg": math.degrees(g or 0.0), "status": p.status,
@@ -234,31 +236,36 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
     return best
 
 
-def _refine(subject, settings: PlanSettings, plans: list, solve_one):
-    """The best converged plan whose only fault is its re-simulation error, re-solved on
-    a finer mesh from its own trajectory. A fast transient (a loaded or injured arm
-    leaving the start pose quickly) can be too short for the mesh: the collocation is
-    met at the knots but the motion between them is not what the dynamics give. Returns
-    the finer plan when it is solved, else the coarse one, each saying what was tried
-    (`solver['refinement']`); None when no plan is worth refining."""
-    converged = [p for p in plans if p.solver["success"]
-                 and all(v[2] <= CONSTRAINT_TOLERANCE for v in p.violations)
-                 and p.max_resimulation_error > p.resimulation_tolerance]
-    if not converged:
-        return None
-    coarse = min(converged, key=lambda p: p.objective)
+def _refine(subject, settings: PlanSettings, plans: list, best, solve_one):
+    """`best`, or a better plan found by re-solving on a finer mesh the best converged
+    plan whose only fault is its re-simulation error (when it beats `best`, or nothing
+    was solved). A fast transient (a loaded or injured arm leaving the start pose
+    quickly) can be too short for the mesh: the collocation holds at the knots but the
+    motion between them is not what the dynamics give. What was tried is kept in
+    `solver['refinement']` of the plan returned."""
+    beat = best.objective if best.status == "solved" else math.inf
+    candidates = [p for p in plans if p.solver["success"] and p.objective < beat
+                  and all(v[2] <= CONSTRAINT_TOLERANCE for v in p.violations)
+                  and p.max_resimulation_error > p.resimulation_tolerance]
+    if not candidates:
+        return best
+    coarse = min(candidates, key=lambda p: p.objective)
     intervals = refined_intervals(settings, coarse.max_resimulation_error,
                                   coarse.resimulation_tolerance)
     fine = solve_one(subject, replace(settings, intervals=intervals, starts=1), coarse)
-    kept = fine if fine.status == "solved" else coarse
+    improved = fine.status == "solved" and fine.objective < beat
+    kept = fine if improved else (best if best.status == "solved" else coarse)
     kept.solver["refinement"] = {
         "reason": f"re-simulation error {coarse.max_resimulation_error:.2e} on "
-                  f"{settings.intervals} intervals exceeds {coarse.resimulation_tolerance:.0e}",
+                  f"{settings.intervals} intervals exceeds {coarse.resimulation_tolerance:.0e}"
+                  + (f" (a start better than the best solved one, {beat:.4f})"
+                     if beat < math.inf else ""),
         "from_intervals": settings.intervals, "to_intervals": intervals,
         "coarse_objective": coarse.objective, "fine_status": fine.status,
+        "fine_objective": fine.objective,
         "fine_max_resimulation_error": fine.max_resimulation_error,
         "fine_warnings": list(fine.warnings), "fine_solve_s": fine.solver["solve_s"],
-        "fine_build_s": fine.solver["build_s"], "kept": "fine" if kept is fine else "coarse"}
+        "fine_build_s": fine.solver["build_s"], "kept": "refined" if improved else "original mesh"}
     return kept
 
 

@@ -36,13 +36,18 @@ def test_plan_each_example(example, tmp_path, capsys):
     plan = json.loads((out / "plan.json").read_text())
     with open(out / "trajectory.csv") as f:
         rows = list(csv.DictReader(f))
-    assert len(rows) == len(plan["time_s"]) == 101
+    # 100 intervals, or more where a start was re-solved on a finer mesh (asymmetric.yaml's
+    # best start, on 150).
+    knots = plan["settings"]["intervals"] + 1
+    assert len(rows) == len(plan["time_s"]) == knots
+    assert knots == 101 or plan["solver"]["refinement"]["kept"] == "refined"
     for j, joint in enumerate(plan["joints"]):
         assert np.allclose([float(r[f"tau_{joint}_Nm"]) for r in rows],
                            np.array(plan["tau_Nm"])[:, j], atol=1e-11)
         assert np.allclose([float(r[f"q_{joint}_rad"]) for r in rows],
                            np.array(plan["q_rad"])[:, j], atol=1e-11)
-        effort = np.sum(np.abs([float(r[f"tau_{joint}_Nm"]) for r in rows])) * 0.02
+        dt = plan["settings"]["duration_s"] / plan["settings"]["intervals"]
+        effort = np.sum(np.abs([float(r[f"tau_{joint}_Nm"]) for r in rows])) * dt
         assert effort == pytest.approx(plan["effort_Nms"][joint], rel=1e-9)
     assert np.allclose([[float(r[f"hand_{a}_m"]) for a in "xyz"] for r in rows],
                        plan["hand_path_m"], atol=1e-11)

@@ -2,12 +2,13 @@
 and the two-arm initial guess that holds the bar still."""
 import subprocess
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import pinocchio as pin
 import pytest
 
-from planner.bench import PlanSettings, plan, refined_intervals
+from planner.bench import PlanSettings, _refine, plan, refined_intervals
 from planner.bimanual import _static_hold
 from planner.model import ArmModel
 from planner.plan import resample
@@ -47,7 +48,7 @@ def test_a_plan_failing_only_the_resimulation_check_is_refined_and_solved():
     assert fine.max_resimulation_error < fine.resimulation_tolerance
     refinement = fine.solver["refinement"]
     assert refinement["from_intervals"] == 20 and refinement["to_intervals"] == 30
-    assert refinement["kept"] == "fine"
+    assert refinement["kept"] == "refined"
     assert refinement["coarse_objective"] == pytest.approx(coarse.objective)
     # The same plan as a direct solve on 30 intervals.
     direct = plan(study_subject(), PlanSettings(model="A", intervals=30))
@@ -60,7 +61,7 @@ def test_a_refinement_that_still_fails_keeps_the_coarse_plan_and_says_so():
     result = plan(study_subject(), PlanSettings(model="A", intervals=10, refine=True))
     assert result.status == "failed" and len(result.time_s) == 11
     refinement = result.solver["refinement"]
-    assert refinement["kept"] == "coarse" and refinement["to_intervals"] == 20
+    assert refinement["kept"] == "original mesh" and refinement["to_intervals"] == 20
     assert refinement["fine_status"] == "failed"
     assert refinement["fine_max_resimulation_error"] > 1e-3
 
@@ -96,3 +97,39 @@ def test_two_arm_guess_holds_arms_and_bar_still():
             contact += J[[0, 2]].T @ wk[2 * i:2 * i + 2]
         a = pin.aba(arm.pin_model, data, qk, np.zeros(arm.nq), uk + contact)
         assert np.abs(a).max() < 1e-9
+
+
+def _fake_plan(objective, status, resimulation_error=1e-5, success=True):
+    return SimpleNamespace(objective=objective, status=status, warnings=[],
+                           solver={"success": success, "solve_s": 1.0, "build_s": 2.0},
+                           violations=[], max_resimulation_error=resimulation_error,
+                           resimulation_tolerance=1e-3)
+
+
+def test_refinement_is_tried_only_for_a_start_that_would_beat_the_best_solved_one():
+    solved = _fake_plan(10.0, "solved")
+    better_but_rough = _fake_plan(8.0, "failed", resimulation_error=4e-3)
+    worse_and_rough = _fake_plan(12.0, "failed", resimulation_error=4e-3)
+    not_converged = _fake_plan(7.0, "failed", resimulation_error=4e-3, success=False)
+    calls = []
+
+    def solve(result):
+        def solve_one(subject, settings, warm):
+            calls.append((settings.intervals, warm))
+            return result
+        return solve_one
+
+    settings = PlanSettings(intervals=100, refine=True)
+    # Nothing better to refine: the solved plan, untouched, and no solve.
+    kept = _refine(None, settings, [solved, worse_and_rough, not_converged], solved,
+                   solve(None))
+    assert kept is solved and "refinement" not in solved.solver and not calls
+    # The better start is re-solved from itself on 160 intervals; its finer plan wins.
+    fine = _fake_plan(8.2, "solved")
+    kept = _refine(None, settings, [solved, better_but_rough], solved, solve(fine))
+    assert kept is fine and calls == [(160, better_but_rough)]
+    assert fine.solver["refinement"]["kept"] == "refined"
+    # A finer plan that fails: the best solved plan stays, saying what was tried.
+    kept = _refine(None, settings, [solved, better_but_rough], solved,
+                   solve(_fake_plan(8.2, "failed")))
+    assert kept is solved and solved.solver["refinement"]["kept"] == "original mesh"
