@@ -201,6 +201,26 @@ def test_asymmetric_subject_runs_both_arms_end_to_end(tmp_path):
     assert p["effort_Nms"]["left_elbow"] < p["effort_Nms"]["right_elbow"]
 
 
+@pytest.mark.slow
+def test_loaded_asymmetric_lifter_with_model_c2_gets_a_valid_plan(tmp_path):
+    """The issue's end-to-end case: bar load, sides that differ, shoulder rotation. On 100
+    intervals the best start's re-simulation error is about 2e-2 (the injured left arm
+    leaves the start pose fast); it is re-solved on a finer mesh and then meets 1e-3.
+    (About 100 s: 3 starts, then the 200-interval NLP is built and solved.)"""
+    import json
+    run = subprocess.run([sys.executable, "-m", "cli", "examples/asymmetric.yaml", "--model", "C2",
+                          "--no-curves", "--no-figures", "--out", str(tmp_path / "o")],
+                         cwd=REPO, capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr + run.stdout
+    assert "Model C2" in run.stdout and "refined mesh" in run.stdout
+    p = json.loads((tmp_path / "o" / "plan.json").read_text())
+    assert p["status"] == "solved" and p["solver"]["refinement"]["kept"] == "refined"
+    assert max(p["resimulation_errors"]) < p["resimulation_tolerance"]
+    assert set(p["flare"]) == {"right", "left"}
+    assert p["strength"]["torque_bound"] == "joint strength"
+    assert p["effort_Nms"]["left_elbow"] < p["effort_Nms"]["right_elbow"]
+
+
 def test_two_arm_grip_curve_of_an_asymmetric_lifter():
     from cli.files import read_subject
     subject = read_subject(str(REPO / "examples" / "asymmetric.yaml"))
