@@ -38,6 +38,11 @@ def cases():
         PlanSettings(model="B2", inertia="anatomical", grip=140.0, starts=1)
     yield "B2, asymmetric.yaml, free grip", read_subject(EXAMPLES / "asymmetric.yaml"), \
         PlanSettings(model="B2", inertia="anatomical", starts=1)
+    yield "C2, symmetric, 20 kg bar, grip 140 %", study_subject(bar_load_kg=20.0), \
+        PlanSettings(model="C2", inertia="anatomical", grip=140.0, starts=1)
+    # On 100 intervals this start fails the re-simulation check (the CLI then refines).
+    yield "C2, asymmetric.yaml, free grip", read_subject(EXAMPLES / "asymmetric.yaml"), \
+        PlanSettings(model="C2", inertia="anatomical", starts=1)
 
 
 def _stats(values):
@@ -90,7 +95,8 @@ def main(argv=None):
     print("\ncost curves of one free-grip plan (11 grips for one arm, 6 for two; 8 flares for C):")
     extra = {}
     for name, subject, settings in cases():
-        if settings.grip_choice == "free":
+        # C2's curve (6 two-arm points on the refined mesh) takes minutes: see the CLI.
+        if settings.grip_choice == "free" and settings.model != "C2":
             extra[name] = curve_times(subject, settings)
             print(f"  {name:<40} " + ", ".join(f"{k} {v:.1f}" if isinstance(v, float) else f"{k} {v}"
                                                 for k, v in extra[name].items()), flush=True)
