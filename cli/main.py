@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import json
+import logging
 import sys
 
 from .files import UserError, check_output_folder, plan_files, read_subject, write_folder
@@ -156,6 +157,8 @@ def build_parser() -> argparse.ArgumentParser:
                         help="then play the plan in a live Meshcat viewer (see plan-lift view)")
     parser.add_argument("--seconds", type=positive(float), metavar="S",
                         help="with --view: stop serving after S seconds")
+    parser.add_argument("--quiet", action="store_true",
+                        help="no progress messages on stderr (starts, refinement, curves)")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     return parser
 
@@ -181,6 +184,7 @@ def run_plan(argv) -> int:
     out_dir = args.out or f"{DEFAULT_OUT}/{subject.name}"
     check_output_folder(out_dir, args.force)          # before the work, not after
     settings = settings_from_args(args, subject)
+    show_progress(not args.quiet)
     try:
         result = make_plan(subject, settings)
     except InfeasibleLoad as error:
@@ -207,6 +211,28 @@ def run_plan(argv) -> int:
         from .view import serve
         return serve(result, args.seconds, stream=sys.stderr if args.json else sys.stdout)
     return EXIT_OK
+
+
+class _ProgressHandler(logging.StreamHandler):
+    """Writes to whatever sys.stderr is at the time (tests and callers may swap it)."""
+
+    @property
+    def stream(self):
+        return sys.stderr
+
+    @stream.setter
+    def stream(self, value):
+        pass
+
+
+def show_progress(shown: bool = True) -> None:
+    """The planner's progress messages (planner.* loggers, INFO) on stderr, or not."""
+    logger = logging.getLogger("planner")
+    if not any(isinstance(h, _ProgressHandler) for h in logger.handlers):
+        handler = _ProgressHandler()
+        handler.setFormatter(logging.Formatter("plan-lift: %(message)s"))
+        logger.addHandler(handler)
+    logger.setLevel(logging.INFO if shown else logging.WARNING)
 
 
 def _report_failure(result, out_dir, args) -> int:

@@ -6,6 +6,7 @@ the (cached) NLP of its problem shape, set the numbers, solve, and report a `Pla
 from __future__ import annotations
 
 import functools
+import logging
 import math
 import time
 from dataclasses import dataclass, asdict, field, replace
@@ -204,6 +205,11 @@ def bench_problem(topology, planar: bool, intervals: int, scheme: str,
 
 # --- one plan -----------------------------------------------------------------------
 
+# Progress of long runs (several starts, a refined re-solve, cost curves): the CLI shows
+# it on stderr; a library user or a sweep sees nothing unless they configure logging.
+log = logging.getLogger(__name__)
+
+
 def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> report.Plan:
     """The best plan over `settings.starts` initial guesses when the start grip is free
     (a 3D model), else the plan of the study's initial guess. Each start's objective,
@@ -216,8 +222,13 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
     if settings.model in urdf.BIMANUAL:
         from .bimanual import plan_bimanual as solve_one
     guesses = _yaw_guesses(settings)
-    plans = [solve_one(subject, replace(settings, yaw_guess_rad=g), warm_start if i == 0 else None)
-             for i, g in enumerate(guesses)]
+    plans = []
+    for i, g in enumerate(guesses):
+        plans.append(solve_one(subject, replace(settings, yaw_guess_rad=g),
+                               warm_start if i == 0 else None))
+        if len(guesses) > 1:
+            log.info("start %d/%d: %s, objective %.4f (%.1f s)", i + 1, len(guesses),
+                     plans[-1].status, plans[-1].objective, plans[-1].solver["solve_s"])
     solved = [p for p in plans if p.status == "solved"]
     best = min(solved, key=lambda p: p.objective) if solved else plans[0]
     if settings.refine:
@@ -252,6 +263,9 @@ def _refine(subject, settings: PlanSettings, plans: list, best, solve_one):
     coarse = min(candidates, key=lambda p: p.objective)
     intervals = refined_intervals(settings, coarse.max_resimulation_error,
                                   coarse.resimulation_tolerance)
+    log.info("re-solving on %d intervals: re-simulation error %.2e on %d exceeds %.0e",
+             intervals, coarse.max_resimulation_error, settings.intervals,
+             coarse.resimulation_tolerance)
     fine = solve_one(subject, replace(settings, intervals=intervals, starts=1), coarse)
     improved = fine.status == "solved" and fine.objective < beat
     kept = fine if improved else (best if best.status == "solved" else coarse)

@@ -9,6 +9,7 @@ of grips whose objective is within `BAND_FRACTION` of the best.
 """
 from __future__ import annotations
 
+import logging
 from dataclasses import replace
 
 import numpy as np
@@ -22,6 +23,8 @@ GRIP_GRID_PCT = tuple(range(100, 201, 10))
 TWO_ARM_GRIP_GRID_PCT = tuple(range(100, 201, 20))
 FLARE_GRID_DEG = tuple(range(10, 81, 10))
 BAND_FRACTION = 0.02
+CURVE_LABELS = {"grip_pct": ("grip", "%"), "flare_deg": ("flare", "deg")}
+log = logging.getLogger(__name__)
 
 
 def with_cost_curves(result, subject, settings: PlanSettings):
@@ -77,12 +80,15 @@ def _curve(subject, fixed_settings, key, values, warm, warm_at):
     order = sorted(range(len(values)),
                    key=lambda i: abs(values[i] - warm_at) if warm_at is not None else i)
     points, plans = [None] * len(values), [None] * len(values)
-    for i in order:
+    for n, i in enumerate(order, 1):
         done = [j for j in range(len(values)) if plans[j] is not None
                 and plans[j].status == "solved"]
         nearest = min(done, key=lambda j: abs(values[j] - values[i]), default=None)
         start = plans[nearest] if nearest is not None else warm
         points[i], plans[i] = _point(subject, fixed_settings[i], key, values[i], start)
+        label, unit = CURVE_LABELS[key]
+        log.info("%s curve: %g %s %s, %d of %d (%.1f s)", label, values[i], unit,
+                 points[i]["status"], n, len(values), points[i].get("solve_s", 0.0))
     summary = _summarise(points, key)
     solved = [p for p in plans if p is not None and p.status == "solved"]
     return summary, min(solved, key=lambda p: p.objective) if solved else None
@@ -140,6 +146,8 @@ def _adopt_better_point(result, subject, settings: PlanSettings, curves):
     curve, seed = min(seeds, key=lambda cb: cb[1].objective)
     if seed.objective >= result.objective - 1e-6 * max(1.0, abs(result.objective)):
         return result
+    log.info("re-solving the free problem from the %s curve's best point",
+             CURVE_LABELS[curve["variable"]][0])
     again = plan(subject, replace(settings, starts=1), warm_start=seed)
     if again.status != "solved" or again.objective >= result.objective:
         return result

@@ -118,3 +118,13 @@ def test_bad_subject_file_names_file_and_field(tmp_path, capsys):
 def test_help_exits_0(capsys):
     assert main(["--help"]) == EXIT_OK
     assert "--grip" in capsys.readouterr().out
+
+
+def test_progress_goes_to_stderr_and_quiet_silences_it(tmp_path, capsys):
+    args = [str(EXAMPLES / "average.yaml"), "--no-figures", "--no-curves"]
+    assert main(args + ["--out", str(tmp_path / "a")]) == EXIT_OK
+    out, err = capsys.readouterr()
+    assert "plan-lift: start 1/3: solved, objective" in err and "start 3/3" in err
+    assert "start 1/3" not in out
+    assert main(args + ["--quiet", "--out", str(tmp_path / "b")]) == EXIT_OK
+    assert capsys.readouterr().err == ""
