@@ -8,6 +8,7 @@ Exit codes: 0 success, 1 the solver failed, 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import importlib
 import json
 import logging
@@ -177,6 +178,11 @@ def settings_from_args(args, subject=None):
 
 def run_plan(argv) -> int:
     args = build_parser().parse_args(argv)
+    with progress_on_stderr(not args.quiet):
+        return _plan_and_write(args)
+
+
+def _plan_and_write(args) -> int:
     from planner.bench import InfeasibleLoad, PlanningError, plan as make_plan
     from planner.figures import plan_figures, png_bytes
 
@@ -184,7 +190,6 @@ def run_plan(argv) -> int:
     out_dir = args.out or f"{DEFAULT_OUT}/{subject.name}"
     check_output_folder(out_dir, args.force)          # before the work, not after
     settings = settings_from_args(args, subject)
-    show_progress(not args.quiet)
     try:
         result = make_plan(subject, settings)
     except InfeasibleLoad as error:
@@ -225,14 +230,21 @@ class _ProgressHandler(logging.StreamHandler):
         pass
 
 
-def show_progress(shown: bool = True) -> None:
-    """The planner's progress messages (planner.* loggers, INFO) on stderr, or not."""
+@contextlib.contextmanager
+def progress_on_stderr(shown: bool = True):
+    """The planner's progress messages (planner.* loggers, INFO) on stderr while one
+    command runs; the logger is left as it was found."""
     logger = logging.getLogger("planner")
-    if not any(isinstance(h, _ProgressHandler) for h in logger.handlers):
-        handler = _ProgressHandler()
-        handler.setFormatter(logging.Formatter("plan-lift: %(message)s"))
+    handler, level = _ProgressHandler(), logger.level
+    handler.setFormatter(logging.Formatter("plan-lift: %(message)s"))
+    if shown:
         logger.addHandler(handler)
-    logger.setLevel(logging.INFO if shown else logging.WARNING)
+        logger.setLevel(logging.INFO)
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
 
 
 def _report_failure(result, out_dir, args) -> int:

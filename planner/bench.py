@@ -218,9 +218,7 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
     as cost curves do between neighbouring grips. With `settings.refine` a start that
     converged but failed only the re-simulation check is re-solved on a finer mesh when
     it would beat the best solved start (see _refine)."""
-    solve_one = plan_once
-    if settings.model in urdf.BIMANUAL:
-        from .bimanual import plan_bimanual as solve_one
+    solve_one = _solver_for(settings)
     guesses = _yaw_guesses(settings)
     plans = []
     for i, g in enumerate(guesses):
@@ -247,6 +245,14 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None) -> r
     return best
 
 
+def _solver_for(settings: PlanSettings):
+    """One solve from one guess: (subject, settings, warm_start) -> Plan."""
+    if settings.model in urdf.BIMANUAL:
+        from .bimanual import plan_bimanual
+        return plan_bimanual
+    return plan_once
+
+
 def _refine(subject, settings: PlanSettings, plans: list, best, solve_one):
     """`best`, or a better plan found by re-solving on a finer mesh the best converged
     plan whose only fault is its re-simulation error (when it beats `best`, or nothing
@@ -257,17 +263,22 @@ def _refine(subject, settings: PlanSettings, plans: list, best, solve_one):
     beat = best.objective if best.status == "solved" else math.inf
     candidates = [p for p in plans if p.solver["success"] and p.objective < beat
                   and all(v[2] <= CONSTRAINT_TOLERANCE for v in p.violations)
+                  and p.max_collocation_error <= report.COLLOCATION_TOLERANCE
                   and p.max_resimulation_error > p.resimulation_tolerance]
     if not candidates:
         return best
     coarse = min(candidates, key=lambda p: p.objective)
     intervals = refined_intervals(settings, coarse.max_resimulation_error,
                                   coarse.resimulation_tolerance)
-    log.info("re-solving on %d intervals: re-simulation error %.2e on %d exceeds %.0e",
-             intervals, coarse.max_resimulation_error, settings.intervals,
+    if intervals <= settings.intervals:
+        return best
+    log.info("re-solving on %d intervals: re-simulation error %.2e on %d intervals "
+             "exceeds %.0e", intervals, coarse.max_resimulation_error, settings.intervals,
              coarse.resimulation_tolerance)
-    fine = solve_one(subject, replace(settings, intervals=intervals, starts=1), coarse)
-    improved = fine.status == "solved" and fine.objective < beat
+    fine = solve_one(subject, replace(settings, intervals=intervals), coarse)
+    # The coarse start already beat `best` on the same mesh; the finer plan solves the
+    # same continuous problem (mesh_scaled_weights), so a solved one is kept.
+    improved = fine.status == "solved"
     kept = fine if improved else (best if best.status == "solved" else coarse)
     kept.solver["refinement"] = {
         "reason": f"re-simulation error {coarse.max_resimulation_error:.2e} on "
@@ -289,11 +300,13 @@ REFINE_MARGIN, MAX_REFINE_FACTOR = 1.1, 2.0
 
 
 def refined_intervals(settings: PlanSettings, error: float, tolerance: float) -> int:
-    """The interval count (a multiple of 10) that brings a re-simulation error down to
-    the tolerance, with the scheme's error falling as dt**order."""
+    """The interval count expected to bring a re-simulation error down to the tolerance,
+    with the scheme's error falling as dt**order: rounded up to a multiple of 10, but
+    never more than twice the intervals (or MAX_INTERVALS)."""
     order = transcription(settings.scheme).order
-    factor = min(MAX_REFINE_FACTOR, REFINE_MARGIN * (error / tolerance) ** (1.0 / order))
-    return min(MAX_INTERVALS, int(math.ceil(settings.intervals * max(factor, 1.0) / 10.0) * 10))
+    factor = REFINE_MARGIN * (error / tolerance) ** (1.0 / order)
+    wanted = int(math.ceil(settings.intervals * max(factor, 1.0) / 10.0) * 10)
+    return min(wanted, int(MAX_REFINE_FACTOR * settings.intervals), MAX_INTERVALS)
 
 
 def _yaw_guesses(settings: PlanSettings) -> list:
@@ -386,15 +399,18 @@ def plan_until_solved(subject, settings: PlanSettings = PlanSettings(),
                       extra_starts: int = 4) -> report.Plan:
     """The study's initial guess first; if that plan fails, further yaw guesses until
     one is solved (for sweeps: one start per subject unless it fails). Returns the first
-    solved plan, or the last failed one."""
-    settings = replace(settings, starts=1)
-    result = plan(subject, settings)
-    if result.status == "solved" or not has_free_start_yaw(settings):
-        return result
-    for guess in start_yaw_guesses(extra_starts, settings.exercise):
-        result = plan(subject, replace(settings, yaw_guess_rad=guess))
-        if result.status == "solved":
-            break
+    solved plan, or, after refining the best attempt when `settings.refine`, the last
+    failed one."""
+    attempt = replace(settings, starts=1, refine=False)
+    attempts = [plan(subject, attempt)]
+    if attempts[-1].status != "solved" and has_free_start_yaw(settings):
+        for guess in start_yaw_guesses(extra_starts, settings.exercise):
+            attempts.append(plan(subject, replace(attempt, yaw_guess_rad=guess)))
+            if attempts[-1].status == "solved":
+                break
+    result = attempts[-1]
+    if result.status != "solved" and settings.refine:
+        result = _refine(subject, settings, attempts, result, _solver_for(settings))
     return result
 
 
@@ -519,15 +535,29 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     return 0.5 * (low + high)
 
 
+# The formulation's smoothness, joint-speed and straight-path terms are sums over the
+# knots of its N = 100 intervals, not integrals. On another mesh (--intervals, a refined
+# re-solve) their weights are rescaled so that the same continuous problem is solved:
+# the mesh changes the resolution, not the balance between the terms.
+FORMULATION_INTERVALS = 100
+
+
+def mesh_scaled_weights(intervals: int, straight_path: bool) -> dict:
+    """Weights of the knot-sum terms on `intervals` intervals (the formulation's at 100).
+    sum |v_k|^2 and sum |path error|^2 grow as N; sum |u_k+1 - u_k|^2 falls as 1/N."""
+    per_knot = FORMULATION_INTERVALS / intervals
+    return {"smoothness_weight": SMOOTHNESS_WEIGHT / per_knot,
+            "joint_speed_weight": JOINT_SPEED_WEIGHT * per_knot,
+            "straight_path_weight": per_knot if straight_path else 0.0}
+
+
 def nlp_parameters(arm: ArmModel, settings: PlanSettings, weights) -> dict:
     from_start = np.array([1.0 if urdf.unsided(name) in (YAW, ROTATION) else 0.0
                            for name in arm.chain_names])
     return {"model": arm.parameters,
             "dt": settings.duration / settings.intervals,
             "torque_weights": arm.from_study(np.asarray(weights, float)),
-            "smoothness_weight": SMOOTHNESS_WEIGHT,
-            "joint_speed_weight": JOINT_SPEED_WEIGHT,
-            "straight_path_weight": 1.0 if settings.straight_path else 0.0,
+            **mesh_scaled_weights(settings.intervals, settings.straight_path),
             "reference_end_q": end_pose(arm, settings.exercise),
             "horizontal_axis": np.array(settings.exercise.horizontal_axis()),
             "reference_from_start": from_start}

@@ -193,13 +193,15 @@ def _guess(arm, settings):
     q = np.linspace(bench.start_pose(arm, settings.exercise, yaw),
                     bench.end_pose(arm, settings.exercise, yaw / 2), knots)
     x = np.hstack([q, np.zeros_like(q)])
-    return (x, *_static_hold(arm, q, settings.exercise.gravity_in_torso_frame()))
+    return (x, *_static_hold(arm, q))
 
 
-def _static_hold(arm, q, gravity) -> tuple[np.ndarray, np.ndarray]:
+def _static_hold(arm, q) -> tuple[np.ndarray, np.ndarray]:
     """Joint torques and hand forces (knots x joints, knots x 4) that hold the arms and the
-    bar still at each pose in q, the bar's weight split evenly between the hands."""
-    share = 0.5 * arm.subject.bar_load_kg * np.asarray(gravity, float)[list(FORCE_ROWS)]
+    bar still at each pose in q, the bar's weight split evenly between the hands (gravity
+    as the arm feels it, in the torso frame)."""
+    gravity = np.asarray(arm.pin_model.gravity.linear, float)
+    share = 0.5 * arm.subject.bar_load_kg * gravity[list(FORCE_ROWS)]
     w = np.tile(share, (len(q), 2))
     hold = lambda qk, wk: (pin.computeGeneralizedGravity(arm.pin_model, arm._data, qk)
                            - _contact_tau(arm, qk, wk))

@@ -151,7 +151,7 @@ def _adopt_better_point(result, subject, settings: PlanSettings, curves):
     again = plan(subject, replace(settings, starts=1), warm_start=seed)
     if again.status != "solved" or again.objective >= result.objective:
         return result
-    for kept in ("starts", "all_starts_solve_s"):
+    for kept in ("starts", "all_starts_solve_s", "refinement"):
         if kept in result.solver:
             again.solver[kept] = result.solver[kept]
     again.bound_flags.append(

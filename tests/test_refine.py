@@ -37,26 +37,26 @@ def test_refined_intervals_follow_the_schemes_order():
 
 
 def test_a_plan_failing_only_the_resimulation_check_is_refined_and_solved():
-    """Model A on 20 intervals converges but its re-simulation error is 2.9e-3 (> 1e-3);
-    the refined re-solve on 30 intervals meets it."""
+    """Model A on 20 intervals converges but its re-simulation error is 1.4e-2 (> 1e-3);
+    the refined re-solve on 40 intervals (the most allowed, twice) meets it."""
     coarse = plan(study_subject(), PlanSettings(model="A", intervals=20))
     assert coarse.status == "failed" and coarse.solver["success"]
     assert coarse.max_resimulation_error > coarse.resimulation_tolerance
     fine = plan(study_subject(), PlanSettings(model="A", intervals=20, refine=True))
     assert fine.status == "solved"
-    assert fine.settings["intervals"] == 30 and len(fine.time_s) == 31
+    assert fine.settings["intervals"] == 40 and len(fine.time_s) == 41
     assert fine.max_resimulation_error < fine.resimulation_tolerance
     refinement = fine.solver["refinement"]
-    assert refinement["from_intervals"] == 20 and refinement["to_intervals"] == 30
+    assert refinement["from_intervals"] == 20 and refinement["to_intervals"] == 40
     assert refinement["kept"] == "refined"
     assert refinement["coarse_objective"] == pytest.approx(coarse.objective)
-    # The same plan as a direct solve on 30 intervals.
-    direct = plan(study_subject(), PlanSettings(model="A", intervals=30))
+    # The same plan as a direct solve on 40 intervals.
+    direct = plan(study_subject(), PlanSettings(model="A", intervals=40))
     assert fine.objective == pytest.approx(direct.objective, rel=1e-6)
 
 
 def test_a_refinement_that_still_fails_keeps_the_coarse_plan_and_says_so():
-    """10 intervals: 1.0e-1; even twice the mesh (2.9e-3) fails, so the answer stays
+    """10 intervals: 0.85; even twice the mesh (1.4e-2) fails, so the answer stays
     'failed', with both attempts reported."""
     result = plan(study_subject(), PlanSettings(model="A", intervals=10, refine=True))
     assert result.status == "failed" and len(result.time_s) == 11
@@ -71,7 +71,7 @@ def test_cli_refines_by_default_and_not_with_no_refine(tmp_path):
             "--intervals", "20", "--no-figures"]
     run = subprocess.run(base + ["--out", str(tmp_path / "a")], capture_output=True, text=True)
     assert run.returncode == 0, run.stderr
-    assert "refined mesh    re-simulation error" in run.stdout and "N=30" in run.stdout
+    assert "refined mesh    re-simulation error" in run.stdout and "N=40" in run.stdout
     run = subprocess.run(base + ["--no-refine", "--out", str(tmp_path / "b")],
                          capture_output=True, text=True)
     assert run.returncode == 1
@@ -84,7 +84,7 @@ def test_two_arm_guess_holds_arms_and_bar_still():
     subject = study_subject(bar_load_kg=40.0)
     arm = ArmModel.build(subject, "B2", "anatomical")
     q = np.array([[0.2, -0.3, 1.6] * 2, [0.5, 0.4, 0.9] * 2])
-    u, w = _static_hold(arm, q, arm.pin_model.gravity.linear)
+    u, w = _static_hold(arm, q)
     assert w[:, 1] + w[:, 3] == pytest.approx(np.full(2, -40.0 * 9.81))   # bar's weight, down
     data = arm.pin_model.createData()
     for qk, uk, wk in zip(q, u, w):
@@ -101,6 +101,7 @@ def test_two_arm_guess_holds_arms_and_bar_still():
 
 def _fake_plan(objective, status, resimulation_error=1e-5, success=True):
     return SimpleNamespace(objective=objective, status=status, warnings=[],
+                           max_collocation_error=1e-12,
                            solver={"success": success, "solve_s": 1.0, "build_s": 2.0},
                            violations=[], max_resimulation_error=resimulation_error,
                            resimulation_tolerance=1e-3)
@@ -133,3 +134,20 @@ def test_refinement_is_tried_only_for_a_start_that_would_beat_the_best_solved_on
     kept = _refine(None, settings, [solved, better_but_rough], solved,
                    solve(_fake_plan(8.2, "failed")))
     assert kept is solved and solved.solver["refinement"]["kept"] == "original mesh"
+
+
+def test_knot_sum_terms_are_rescaled_so_the_mesh_does_not_change_the_problem():
+    """The formulation's smoothness / joint-speed / straight-path sums are over its 100
+    intervals: on 200 the per-knot weights halve (speed, path) or double (smoothness),
+    and a smooth trajectory's cost terms then agree between meshes."""
+    from planner.bench import mesh_scaled_weights
+    at_100, at_200 = mesh_scaled_weights(100, True), mesh_scaled_weights(200, True)
+    assert at_100 == {"smoothness_weight": 0.1, "joint_speed_weight": 0.1, "straight_path_weight": 1.0}
+    assert at_200["joint_speed_weight"] == pytest.approx(0.05)
+    assert at_200["straight_path_weight"] == pytest.approx(0.5)
+    assert at_200["smoothness_weight"] == pytest.approx(0.2)
+    coarse = plan(study_subject(), PlanSettings(model="B", intervals=100))
+    fine = plan(study_subject(), PlanSettings(model="B", intervals=200))
+    assert coarse.status == fine.status == "solved"
+    for term in ("torque", "smoothness", "joint_speed"):
+        assert fine.cost_terms[term] == pytest.approx(coarse.cost_terms[term], rel=0.02), term

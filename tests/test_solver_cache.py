@@ -8,8 +8,8 @@ from planner.bench import PlanSettings, plan
 from planner.model import ArmModel
 from planner.subject import study_subject
 
-SMALL = PlanSettings(model="A", intervals=30)
-SMALL_ARGS = ["--inertia", "study", "--model", "A", "--intervals", "30", "--optimize", "0"]   # fast to compile
+SMALL = PlanSettings(model="A", intervals=40)
+SMALL_ARGS = ["--inertia", "study", "--model", "A", "--intervals", "40", "--optimize", "0"]   # fast to compile
 
 
 @pytest.fixture
@@ -50,7 +50,7 @@ def test_without_a_compiler_warm_says_so_and_plans_still_work(cache, monkeypatch
 
 def test_a_damaged_library_is_ignored(cache):
     topology = ArmModel.build(study_subject(), "A").dynamics.topology
-    problem = bench.bench_problem(topology, True, 30, "hermite-simpson")
+    problem = bench.bench_problem(topology, True, SMALL.intervals, "hermite-simpson")
     path = solver_cache.library_path(problem.key, 1)
     path.parent.mkdir(parents=True)
     path.write_bytes(b"not a shared library")
