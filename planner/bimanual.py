@@ -155,9 +155,7 @@ def plan_bimanual(subject, settings: PlanSettings, warm_start=None) -> report.Pl
                                settings.max_iterations)
     nlp_build_s = time.perf_counter() - t0
     weights = settings.weights or settings.exercise.weights or bench.default_weights(subject, arm)
-    parameters = dict(bench.nlp_parameters(arm, settings, weights),
-                      bar_mass_kg=subject.bar_load_kg,
-                      gravity=np.array(settings.exercise.gravity_in_torso_frame()))
+    parameters = problem_parameters(arm, settings, weights)
     lead = lead_side(subject)
     holds_pose = lambda joint: joint.startswith(lead) or not subject.asymmetric
     x, u, w = (_guess(arm, settings) if warm_start is None
@@ -168,6 +166,12 @@ def plan_bimanual(subject, settings: PlanSettings, warm_start=None) -> report.Pl
                "nlp_build_s": nlp_build_s, "nlp_compiled": False,
                "nlp_first_build_s": problem.ocp.build_s}
     return _to_plan(arm, settings, weights, solution, problem, timings)
+
+
+def problem_parameters(arm, settings, weights) -> dict:
+    """The one-arm problem's parameters plus the bar's mass and gravity (torso frame)."""
+    return dict(bench.nlp_parameters(arm, settings, weights), bar_mass_kg=arm.subject.bar_load_kg,
+                gravity=np.array(settings.exercise.gravity_in_torso_frame()))
 
 
 def lead_side(subject) -> str:

@@ -151,3 +151,32 @@ def test_knot_sum_terms_are_rescaled_so_the_mesh_does_not_change_the_problem():
     assert coarse.status == fine.status == "solved"
     for term in ("torque", "smoothness", "joint_speed"):
         assert fine.cost_terms[term] == pytest.approx(coarse.cost_terms[term], rel=0.02), term
+
+
+@pytest.mark.parametrize("scheme", ["hermite-simpson", "trapezoidal"])
+def test_two_arm_initial_guess_meets_the_dynamics_and_the_bar_balance(scheme):
+    """The guess as the NLP sees it (accelerations and hand forces packed at knots and
+    midpoints by OptimalControlProblem._extra_guess): inverse dynamics with the hands'
+    forces holds at knots and midpoints, and the bar's Newton-Euler equations at the knots,
+    so the solver starts from a bar held still instead of one in free fall. (At midpoints
+    the averaged torques are not a static hold, so the bar balance is only approximate.)"""
+    import casadi as ca
+    from planner.bimanual import _guess, bimanual_problem, problem_parameters
+    from planner.bench import default_weights
+    subject = study_subject(bar_load_kg=40.0)
+    settings = PlanSettings(model="B2", inertia="anatomical", grip=140.0, intervals=4,
+                            scheme=scheme)
+    arm = ArmModel.build(subject, "B2", "anatomical", settings.exercise)
+    ocp = bimanual_problem(arm.dynamics.topology, 4, scheme, 100).ocp
+    parameters = problem_parameters(arm, settings, default_weights(subject, arm))
+    x, u, w = _guess(arm, settings)
+    e = ocp._extra_guess(x, u, parameters, w)
+    blocks = {b.name: b.expr for b in ocp._constraints}
+    names = ["inverse dynamics at knots", "bar dynamics at knots"]
+    if scheme == "hermite-simpson":
+        names += ["inverse dynamics at midpoints"]
+    residual = ca.Function("r", [ocp.X, ocp.U, ocp.E, *ocp._parameters.values()],
+                           [blocks[n] for n in names])
+    values = residual(x.T, u.T, e.T, *[np.atleast_1d(parameters[k]) for k in ocp._parameters])
+    for name, value in zip(names, values):
+        assert np.abs(np.array(value)).max() < 1e-9, name
