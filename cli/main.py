@@ -285,7 +285,7 @@ def summary(plan, out_dir, n_figures: int) -> str:
     for curve, unit, label in ((plan.grip_curve, "%", "grip curve"),
                                (plan.flare_curve, "deg", "flare curve")):
         if curve:
-            lines.append(_curve_line(curve, unit, label))
+            lines.append(_curve_line(curve, unit, label, plan.objective))
     solver = plan.solver
     lines.append(f"  solver          {solver['status']}, {solver['iterations']} iterations, "
                  f"solve {solver['solve_s']:.2f} s (model {solver['model_build_s']:.2f} s, "
@@ -342,15 +342,19 @@ def _flare_lines(plan) -> list:
     return lines
 
 
-def _curve_line(curve, unit, label) -> str:
+def _curve_line(curve, unit, label, plan_objective: float) -> str:
     counts = {}
     for point in curve["points"]:
         counts[point["status"]] = counts.get(point["status"], 0) + 1
     tally = ", ".join(f"{n} {status}" for status, n in counts.items())
     if curve["best"] is None:
         return f"  {label:<16}no grid point solved ({tally})"
-    return (f"  {label:<16}best grid point {curve['best']:g} {unit}; within 2 % of it: "
+    line = (f"  {label:<16}best grid point {curve['best']:g} {unit}; within 2 % of it: "
             f"{curve['band'][0]:g}-{curve['band'][1]:g} {unit} ({tally}; {curve['solve_s']:.1f} s)")
+    if plan_objective < curve["best_objective"] * (1.0 - curve["band_fraction"]):
+        line += (f"; the plan itself (objective {plan_objective:.1f}) is more than 2 % "
+                 f"better than every grid point ({curve['best_objective']:.1f})")
+    return line
 
 
 def main(argv=None) -> int:

@@ -128,3 +128,14 @@ def test_progress_goes_to_stderr_and_quiet_silences_it(tmp_path, capsys):
     assert "start 1/3" not in out
     assert main(args + ["--quiet", "--out", str(tmp_path / "b")]) == EXIT_OK
     assert capsys.readouterr().err == ""
+
+
+def test_curve_line_says_when_the_plan_beats_every_grid_point():
+    from cli.main import _curve_line
+    curve = {"points": [{"status": "solved"}, {"status": "failed"}], "best": 140.0,
+             "best_objective": 6109.0, "band": [140.0, 160.0], "band_fraction": 0.02,
+             "solve_s": 69.0}
+    line = _curve_line(curve, "%", "grip curve", 5931.6)
+    assert "best grid point 140 %" in line and "1 solved, 1 failed" in line
+    assert "the plan itself (objective 5931.6) is more than 2 % better" in line
+    assert "the plan itself" not in _curve_line(curve, "%", "grip curve", 6100.0)
