@@ -146,8 +146,8 @@ def _adopt_better_point(result, subject, settings: PlanSettings, curves):
     curve, seed = min(seeds, key=lambda cb: cb[1].objective)
     if seed.objective >= result.objective - 1e-6 * max(1.0, abs(result.objective)):
         return result
-    log.info("re-solving the free problem from the %s curve's best point",
-             CURVE_LABELS[curve["variable"]][0])
+    label, unit = CURVE_LABELS[curve["variable"]]
+    log.info("re-solving the free problem from the %s curve's best point", label)
     again = plan(subject, replace(settings, starts=1), warm_start=seed)
     if again.status != "solved" or again.objective >= result.objective:
         return result
@@ -156,6 +156,6 @@ def _adopt_better_point(result, subject, settings: PlanSettings, curves):
             again.solver[kept] = result.solver[kept]
     again.bound_flags.append(
         f"the free-grip solves stopped at a local optimum (objective {result.objective:.4f}); "
-        f"re-solved from the {curve['variable']} curve's best point ({curve['best']:g}): "
+        f"re-solved from the {label} curve's best point ({curve['best']:g} {unit}): "
         f"{again.objective:.4f}")
     return again
