@@ -9,15 +9,15 @@ test: it prints a table and writes JSON; it never passes or fails on time.
 """
 from __future__ import annotations
 
-import argparse
-import json
 import pathlib
 import statistics
 import sys
 import time
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
+from bench_common import argument_parser, stats, write_json    # noqa: E402
 from cli.files import read_subject             # noqa: E402
 from planner import curves                     # noqa: E402
 from planner.bench import PlanSettings, plan   # noqa: E402
@@ -45,16 +45,11 @@ def cases():
         PlanSettings(model="C2", inertia="anatomical", starts=1)
 
 
-def _stats(values):
-    return {"median": statistics.median(values), "min": min(values), "max": max(values),
-            "n": len(values)}
-
-
 def measure(subject, settings, repeats) -> dict:
     first = plan(subject, settings)                    # builds the NLP once
     plans = [plan(subject, settings) for _ in range(repeats)]
     return {"nlp_first_build_s": first.solver["nlp_first_build_s"],
-            "solve_s": _stats([p.solver["solve_s"] for p in plans]),
+            "solve_s": stats([p.solver["solve_s"] for p in plans]),
             "iterations": [p.solver["iterations"] for p in plans],
             "status": plans[-1].status, "objective": plans[-1].objective,
             "grip_width_pct": plans[-1].grip_width_pct}
@@ -77,10 +72,7 @@ def curve_times(subject, settings) -> dict:
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeats", type=int, default=5)
-    parser.add_argument("--json", default="plan-lift-out/bench_models.json")
+    parser = argument_parser(__doc__, "plan-lift-out/bench_models.json")
     args = parser.parse_args(argv)
     rows = {}
     print(f"{'case':<40} {'solve ms (min-max)':>24} {'iter':>5} {'x baseline':>10} "
@@ -100,11 +92,7 @@ def main(argv=None):
             extra[name] = curve_times(subject, settings)
             print(f"  {name:<40} " + ", ".join(f"{k} {v:.1f}" if isinstance(v, float) else f"{k} {v}"
                                                 for k, v in extra[name].items()), flush=True)
-    out = pathlib.Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"repeats": args.repeats, "cases": rows, "curves": extra}, indent=1))
-    tmp.replace(out)
+    out = write_json(args.json, {"repeats": args.repeats, "cases": rows, "curves": extra})
     print(f"wrote {out}")
     return 0
 

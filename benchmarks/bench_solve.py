@@ -12,8 +12,6 @@ A script, not a test: it prints a table and writes JSON; it never passes or fail
 """
 from __future__ import annotations
 
-import argparse
-import json
 import pathlib
 import statistics
 import subprocess
@@ -24,6 +22,7 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
 from baseline_opti import solve_baseline              # noqa: E402
+from bench_common import argument_parser, stats, write_json             # noqa: E402
 from cli.files import read_subject                     # noqa: E402
 from planner import bench, study                       # noqa: E402
 from planner.bench import BenchProblem, PlanSettings   # noqa: E402
@@ -49,11 +48,6 @@ def _timed(fn):
     return time.perf_counter() - start, result
 
 
-def _stats(values):
-    return {"median": statistics.median(values), "min": min(values), "max": max(values),
-            "n": len(values)}
-
-
 def measure(subject, settings, repeats):
     model_s, nlp_s = [], []
     for _ in range(repeats):
@@ -70,8 +64,8 @@ def measure(subject, settings, repeats):
     split = {k: statistics.median(p.solver["time_split_s"][k] for p in plans)
              for k in plans[0].solver["time_split_s"]}
     last = plans[-1]
-    return {"model_build_s": _stats(model_s), "nlp_build_s": _stats(nlp_s),
-            "solve_s": _stats([p.solver["solve_s"] for p in plans]),
+    return {"model_build_s": stats(model_s), "nlp_build_s": stats(nlp_s),
+            "solve_s": stats([p.solver["solve_s"] for p in plans]),
             "iterations": [p.solver["iterations"] for p in plans], "solve_split_s": split,
             "nlp": "compiled cache" if last.solver["nlp_compiled"] else "built in-process",
             "effort_Nms": last.effort_Nms, "grip_width_pct": last.grip_width_pct,
@@ -80,8 +74,8 @@ def measure(subject, settings, repeats):
 
 def measure_baseline(subject, settings, repeats):
     runs = [solve_baseline(subject, settings) for _ in range(repeats)]
-    return {"build_s": _stats([r["build_s"] for r in runs]),
-            "solve_s": _stats([r["solve_s"] for r in runs]),
+    return {"build_s": stats([r["build_s"] for r in runs]),
+            "solve_s": stats([r["solve_s"] for r in runs]),
             "iterations": [r["iterations"] for r in runs], "status": runs[-1]["status"],
             "effort_Nms": runs[-1]["effort_Nms"]}
 
@@ -103,7 +97,7 @@ def warm_cache_new_subject(repeats: int):
     bench.bench_problem.cache_clear()
     return {"library": str(solver_cache.compiled_library(bench.bench_problem(
                 ArmModel.build(subject).dynamics.topology, False, 100, "hermite-simpson").key)),
-            "build_plus_solve_s": _stats(times), "solve_s": _stats(solves)}
+            "build_plus_solve_s": stats(times), "solve_s": stats(solves)}
 
 
 def fresh_process_plan() -> float:
@@ -120,12 +114,9 @@ def _fmt(s, scale=1.0, digits=3):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(description=__doc__,
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--repeats", type=int, default=5)
+    parser = argument_parser(__doc__, "plan-lift-out/bench_solve.json")
     parser.add_argument("--baseline-repeats", type=int, default=3)
     parser.add_argument("--no-baseline", action="store_true")
-    parser.add_argument("--json", default="plan-lift-out/bench_solve.json")
     args = parser.parse_args(argv)
     rows = {}
     print(f"{'case':<36} {'model build ms':>20} {'NLP build s':>20} {'solve ms':>20} {'iter':>4}"
@@ -158,11 +149,7 @@ def main(argv=None):
     print(f"full study ({len(results)} tests, this process, NLPs already built): {t:.1f} s")
     print(f"one plan in a fresh process (import, build, solve, write): "
           f"{extra['fresh_process_plan_s']:.2f} s")
-    out = pathlib.Path(args.json)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_suffix(".tmp")
-    tmp.write_text(json.dumps({"repeats": args.repeats, "cases": rows, **extra}, indent=1))
-    tmp.replace(out)
+    out = write_json(args.json, {"repeats": args.repeats, "cases": rows, **extra})
     print(f"wrote {out}")
     return 0
 
