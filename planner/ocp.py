@@ -134,14 +134,19 @@ class OptimalControlProblem:
     def u(self, k):
         return self.U[:, k]
 
-    # Implicit form: the E block holds, per knot column, [a_knot, a_mid, w_knot, w_mid].
+    def extra_rows(self, kind: str, midpoint: bool = False) -> slice:
+        """Where the accelerations (kind 'a') or contact wrenches ('w') at a knot or its
+        interval's midpoint sit in a column of E (implicit form): the column holds
+        [a_knot, a_mid, w_knot, w_mid], or [a, w] without midpoints."""
+        size, start = (self.nq, 0) if kind == "a" else (self.nw, self.nq * self._mid)
+        start += size if midpoint else 0
+        return slice(start, start + size)
+
     def acceleration(self, k, midpoint: bool = False):
-        start = self.nq if midpoint else 0
-        return self.E[start:start + self.nq, k]
+        return self.E[self.extra_rows("a", midpoint), k]
 
     def wrench(self, k, midpoint: bool = False):
-        start = self.nq * self._mid + (self.nw if midpoint else 0)
-        return self.E[start:start + self.nw, k]
+        return self.E[self.extra_rows("w", midpoint), k]
 
     def midpoint_state(self, k):
         """Hermite-Simpson midpoint state of interval k (implicit form)."""
@@ -202,7 +207,7 @@ class OptimalControlProblem:
 
     def _add_implicit_defects(self):
         tr, n, N = self.transcription, self.nq, self.N
-        a = self.E[:n, :]
+        a = self.E[self.extra_rows("a"), :]
         rates = [ca.vertcat(self.v(k), a[:, k]) for k in range(N + 1)]
 
         def residual(q, v, acc, u, w):
@@ -304,15 +309,15 @@ class OptimalControlProblem:
 
     def wrench_values(self, solution: OcpSolution, midpoint: bool = False) -> np.ndarray:
         """(N+1, nw) contact-wrench variables of a solution at knots (or midpoints)."""
-        start = self.nq * self._mid + (self.nw if midpoint else 0)
-        return solution.extra[:, start:start + self.nw]
+        return solution.extra[:, self.extra_rows("w", midpoint)]
 
     def _extra_bounds(self):
         low = np.full((self.N + 1, self.n_extra), -np.inf)
         high = np.full((self.N + 1, self.n_extra), np.inf)
         if self._mid == 2 and self.n_extra:   # the unused last midpoint entries
-            for start, size in ((self.nq, self.nq), (2 * self.nq + self.nw, self.nw)):
-                low[-1, start:start + size] = high[-1, start:start + size] = 0.0
+            for kind in "aw":
+                rows = self.extra_rows(kind, midpoint=True)
+                low[-1, rows] = high[-1, rows] = 0.0
         return low, high
 
     def _extra_guess(self, x, u, parameters, wrench=None):
@@ -336,14 +341,14 @@ class OptimalControlProblem:
                 xs[:, :n].T, xs[:, n:].T, tau, model)).T
 
         guess = np.zeros((self.N + 1, self.n_extra))
-        guess[:, :n] = a = fd(x, u, w)
-        guess[:, n * self._mid:n * self._mid + nw] = w
+        guess[:, self.extra_rows("a")] = a = fd(x, u, w)
+        guess[:, self.extra_rows("w")] = w
         if tr.uses_midpoint:
             f = np.hstack([x[:, n:], a])
             xm = tr.midpoint_state(x[:-1], x[1:], f[:-1], f[1:], dt)
             wm = 0.5 * (w[:-1] + w[1:])
-            guess[:-1, n:2 * n] = fd(xm, tr.midpoint_control(u[:-1], u[1:]), wm)
-            guess[:-1, 2 * n + nw:] = wm
+            guess[:-1, self.extra_rows("a", True)] = fd(xm, tr.midpoint_control(u[:-1], u[1:]), wm)
+            guess[:-1, self.extra_rows("w", True)] = wm
         return guess
 
     def _wrench_torque_function(self) -> ca.Function:
