@@ -650,52 +650,61 @@ def start_grip_bounds(arm: ArmModel, settings: PlanSettings, start_yaw) -> tuple
 
 
 def _to_plan(arm, settings, weights, solution, problem, timings, start_yaw) -> report.Plan:
-    dt = settings.duration / settings.intervals
-    nq, joints = arm.nq, arm.joint_names
-    q, v = solution.x[:, :nq], solution.x[:, nq:]
+    q = solution.x[:, :arm.nq]
     # Reported in the world (z up), so heights and 'horizontal' mean what they say for an
     # inclined or upright torso too; for the flat bench the world is the torso frame.
-    to_world = settings.exercise.torso_to_world()
-    hand = arm.hand_positions(q) @ to_world.T
+    hand = arm.hand_positions(q) @ settings.exercise.torso_to_world().T
     grip_cm, grip_pct = report.grip_width(hand[0, 1], arm.subject.biacromial_m)
-    deviation = report.path_deviation(hand)
     yaw = arm.chain_index(YAW) if YAW in arm.chain_names else None
-    errors = report.collocation_errors(arm, problem.ocp.transcription, solution.x, solution.u, dt)
-    gaps = report.resimulation_errors(arm, solution.x, solution.u, dt)
-    tau = arm.to_study(solution.u)
-    gap_tolerance = problem.ocp.transcription.resimulation_tolerance
-    violations = problem.ocp.violations(solution, dt)
-    warnings = plan_warnings(solution, errors, gaps, gap_tolerance, violations,
-                              arm.subject.bar_load_kg)
-    time_s = np.linspace(0.0, settings.duration, settings.intervals + 1)
-    strength_section = strength_report(arm, tau, time_s, hand[:, 2])
-    flare = None
-    if not arm.layout.planar:
-        skeleton = arm.skeleton(q)
-        flare = report.flare_report(report.flare_deg(skeleton[:, 1] - skeleton[:, 0]),
-                                    strength_section["sticking"]["knot"])
-    return report.Plan(
-        subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
-        settings=settings.to_dict(), joints=joints,
-        weights=dict(zip(joints, map(float, weights))),
-        time_s=time_s,
-        q_rad=arm.to_study(q), v_rad_s=arm.to_study(v), tau_Nm=tau, hand_path_m=hand,
-        effort_Nms=report.efforts(tau, dt, joints), peak_torque_Nm=report.peak_torques(tau, joints),
+    result = solution_plan(
+        arm, settings, weights, solution, problem.ocp, timings, hand,
         yaw_start_deg=None if yaw is None else math.degrees(q[0, yaw]),
         yaw_end_deg=None if yaw is None else math.degrees(q[-1, yaw]),
         grip_width_cm=grip_cm, grip_width_pct=grip_pct,
+        bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None)
+        + grip_flags(settings, grip_pct, start_yaw))
+    if not arm.layout.planar:
+        skeleton = arm.skeleton(q)
+        result.flare = report.flare_report(report.flare_deg(skeleton[:, 1] - skeleton[:, 0]),
+                                           result.strength["sticking"]["knot"])
+    return result
+
+
+def solution_plan(arm, settings: PlanSettings, weights, solution, ocp, timings, bar_path_m,
+                  extra_torque=None, **fields) -> report.Plan:
+    """The Plan of a solution, with what every model reports: the trajectory, efforts,
+    the bar path's shape (`bar_path_m`, world axes), the self-checks (collocation,
+    re-simulation, constraints; `extra_torque` as in planner.plan.collocation_errors)
+    and the strength report. `fields` are the model's own (grip, yaw, flags, ...)."""
+    dt = settings.duration / settings.intervals
+    nq, joints = arm.nq, arm.joint_names
+    q, v = solution.x[:, :nq], solution.x[:, nq:]
+    errors = report.collocation_errors(arm, ocp.transcription, solution.x, solution.u, dt,
+                                       extra_torque)
+    gaps = report.resimulation_errors(arm, solution.x, solution.u, dt, extra_torque=extra_torque)
+    tolerance = ocp.transcription.resimulation_tolerance
+    violations = ocp.violations(solution, dt)
+    tau = arm.to_study(solution.u)
+    time_s = np.linspace(0.0, settings.duration, settings.intervals + 1)
+    deviation = report.path_deviation(bar_path_m)
+    return report.Plan(
+        subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
+        settings=settings.to_dict(), joints=joints,
+        weights=dict(zip(joints, map(float, weights))), time_s=time_s,
+        q_rad=arm.to_study(q), v_rad_s=arm.to_study(v), tau_Nm=tau, hand_path_m=bar_path_m,
+        effort_Nms=report.efforts(tau, dt, joints), peak_torque_Nm=report.peak_torques(tau, joints),
         path_deviation_cm=100.0 * deviation, path_shape=report.path_shape(deviation),
-        path_bows_towards=report.path_bows_towards(hand),
-        skeleton_m=arm.skeleton(q) @ to_world.T, urdf_text=arm.urdf_text,
-        collocation_errors=errors, resimulation_errors=gaps, resimulation_tolerance=gap_tolerance,
-        violations=violations, objective=solution.objective, cost_terms=solution.cost_terms,
+        path_bows_towards=report.path_bows_towards(bar_path_m),
+        skeleton_m=arm.skeleton(q) @ settings.exercise.torso_to_world().T,
+        urdf_text=arm.urdf_text, collocation_errors=errors, resimulation_errors=gaps,
+        resimulation_tolerance=tolerance, violations=violations,
+        objective=solution.objective, cost_terms=solution.cost_terms,
         solver={"status": solution.status, "success": solution.success,
                 "iterations": solution.iterations, "solve_s": solution.solve_s,
                 "time_split_s": solution.time_split_s, **timings},
-        warnings=warnings,
-        bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None)
-        + grip_flags(settings, grip_pct, start_yaw),
-        strength=strength_section, flare=flare)
+        warnings=plan_warnings(solution, errors, gaps, tolerance, violations,
+                               arm.subject.bar_load_kg),
+        strength=strength_report(arm, tau, time_s, bar_path_m[:, 2]), **fields)
 
 
 def strength_report(arm: ArmModel, tau_study: np.ndarray, time_s, bar_height_m) -> dict:

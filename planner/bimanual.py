@@ -247,67 +247,43 @@ def _contact_tau(arm, q, w_row) -> np.ndarray:
 
 def _to_plan(arm, settings, weights, solution, problem, timings) -> report.Plan:
     ocp = problem.ocp
-    exercise = settings.exercise
-    dt = settings.duration / settings.intervals
-    nq, joints = arm.nq, arm.joint_names
-    q, v = solution.x[:, :nq], solution.x[:, nq:]
+    q = solution.x[:, :arm.nq]
     w, w_mid = ocp.wrench_values(solution), ocp.wrench_values(solution, midpoint=True)
-    to_world = exercise.torso_to_world()
+    to_world = settings.exercise.torso_to_world()
     hands = {h: arm.hand_positions(q, h) @ to_world.T for h in arm.layout.hands}
     right, left = hands["right_hand"], hands["left_hand"]
-    bar = 0.5 * (right + left)
     width = float(left[0, 1] - right[0, 1])
-    b = arm.subject.biacromial_m
+    grip_pct = 100.0 * width / arm.subject.biacromial_m
+    yaw = arm.chain_index("right_shoulder_yaw")
     # The hands' wrenches through knot, midpoint and next knot, as the transcription sees them.
     hand_torque = lambda q, k, s: _contact_tau(arm, q, _quadratic(w[k], w_mid[k], w[k + 1], s))
-    errors = report.collocation_errors(arm, ocp.transcription, solution.x, solution.u, dt,
-                                       hand_torque)
-    gaps = report.resimulation_errors(arm, solution.x, solution.u, dt, extra_torque=hand_torque)
-    tau = arm.to_study(solution.u)
-    violations = ocp.violations(solution, dt)
-    warnings = bench.plan_warnings(solution, errors, gaps,
-                                    ocp.transcription.resimulation_tolerance, violations,
-                                    arm.subject.bar_load_kg)
-    time_s = np.linspace(0.0, settings.duration, settings.intervals + 1)
-    strength_section = bench.strength_report(arm, tau, time_s, bar[:, 2])
-    skeleton = arm.skeleton(q)
-    flare = {}
+    result = bench.solution_plan(
+        arm, settings, weights, solution, ocp, timings, 0.5 * (right + left), hand_torque,
+        yaw_start_deg=math.degrees(q[0, yaw]), yaw_end_deg=math.degrees(q[-1, yaw]),
+        grip_width_cm=100.0 * width, grip_width_pct=grip_pct,
+        bound_flags=bench.grip_flags(settings, grip_pct, None), bar=_bar_report(arm, hands, w))
+    sticking = result.strength["sticking"]["knot"]
+    result.flare = {}
     for side, sign in (("right", -1.0), ("left", 1.0)):
         upper = arm.joint_origins(q, f"{side}_elbow") - arm.joint_origins(q, f"{side}_shoulder_pitch")
-        flare[side] = report.flare_report(report.flare_deg(upper, sign),
-                                          strength_section["sticking"]["knot"])
-    yaw = arm.chain_index("right_shoulder_yaw")
+        result.flare[side] = report.flare_report(report.flare_deg(upper, sign), sticking)
+    return result
+
+
+def _bar_report(arm, hands: dict, w: np.ndarray) -> dict:
+    """Hand positions and the forces the bar puts on each hand, and each hand's share of
+    the bar's weight."""
     weight = arm.subject.bar_load_kg * 9.81
     up = FORCE_ROWS.index(2)        # the bar pushes the hand down: the hand carries -F_z
     vertical = {side: -w[:, WRENCH_PER_HAND * i + up] for i, side in enumerate(SIDES)}
     share = {side: (100.0 * vertical[side] / weight).tolist() if weight > 0 else None
              for side in SIDES}
-    return report.Plan(
-        subject=arm.subject.to_dict(), model=arm.model_name, inertia=arm.inertia,
-        settings=settings.to_dict(), joints=joints, weights=dict(zip(joints, map(float, weights))),
-        time_s=time_s, q_rad=arm.to_study(q), v_rad_s=arm.to_study(v), tau_Nm=tau,
-        hand_path_m=bar, effort_Nms=report.efforts(tau, dt, joints),
-        peak_torque_Nm=report.peak_torques(tau, joints),
-        yaw_start_deg=math.degrees(q[0, yaw]), yaw_end_deg=math.degrees(q[-1, yaw]),
-        grip_width_cm=100.0 * width, grip_width_pct=100.0 * width / b,
-        path_deviation_cm=100.0 * report.path_deviation(bar),
-        path_shape=report.path_shape(report.path_deviation(bar)),
-        path_bows_towards=report.path_bows_towards(bar),
-        skeleton_m=skeleton @ to_world.T, urdf_text=arm.urdf_text,
-        collocation_errors=errors, resimulation_errors=gaps,
-        resimulation_tolerance=ocp.transcription.resimulation_tolerance,
-        violations=violations, objective=solution.objective, cost_terms=solution.cost_terms,
-        solver={"status": solution.status, "success": solution.success,
-                "iterations": solution.iterations, "solve_s": solution.solve_s,
-                "time_split_s": solution.time_split_s, **timings},
-        warnings=warnings, bound_flags=bench.grip_flags(settings, 100.0 * width / b, None),
-        strength=strength_section, flare=flare,
-        bar={"hands_m": {h: p.tolist() for h, p in hands.items()},
-             "vertical_force_N": {s: f.tolist() for s, f in vertical.items()},
-             "share_of_bar_weight_pct": share,
-             "mean_share_pct": {s: (float(np.mean(v)) if v else None) for s, v in share.items()},
-             "hand_forces_N": w.tolist(),
-             "note": "force of the bar on each hand (x, z: right then left), point contacts"})
+    return {"hands_m": {h: p.tolist() for h, p in hands.items()},
+            "vertical_force_N": {s: f.tolist() for s, f in vertical.items()},
+            "share_of_bar_weight_pct": share,
+            "mean_share_pct": {s: (float(np.mean(v)) if v else None) for s, v in share.items()},
+            "hand_forces_N": w.tolist(),
+            "note": "force of the bar on each hand (x, z: right then left), point contacts"}
 
 
 def _quadratic(w0, wm, w1, s):
