@@ -8,6 +8,7 @@ Exit codes: 0 success, 1 the solver failed, 2 bad input or usage.
 from __future__ import annotations
 
 import argparse
+import collections
 import contextlib
 import importlib
 import json
@@ -343,16 +344,15 @@ def _flare_lines(plan) -> list:
 
 
 def _curve_line(curve, unit, label, plan_objective: float) -> str:
-    counts = {}
-    for point in curve["points"]:
-        counts[point["status"]] = counts.get(point["status"], 0) + 1
+    counts = collections.Counter(point["status"] for point in curve["points"])
     tally = ", ".join(f"{n} {status}" for status, n in counts.items())
     if curve["best"] is None:
         return f"  {label:<16}no grid point solved ({tally})"
-    line = (f"  {label:<16}best grid point {curve['best']:g} {unit}; within 2 % of it: "
+    band = f"{100 * curve['band_fraction']:g} %"
+    line = (f"  {label:<16}best grid point {curve['best']:g} {unit}; within {band} of it: "
             f"{curve['band'][0]:g}-{curve['band'][1]:g} {unit} ({tally}; {curve['solve_s']:.1f} s)")
     if plan_objective < curve["best_objective"] * (1.0 - curve["band_fraction"]):
-        line += (f"; the plan itself (objective {plan_objective:.1f}) is more than 2 % "
+        line += (f"; the plan itself (objective {plan_objective:.1f}) is more than {band} "
                  f"better than every grid point ({curve['best_objective']:.1f})")
     return line
 

@@ -19,7 +19,8 @@ from .plan import flare_sections
 from urdf import BIMANUAL
 
 GRIP_GRID_PCT = tuple(range(100, 201, 10))
-# Two-arm solves take 5-10 s each (against ~0.25 s for one arm): a coarser grid.
+# Two-arm points take 1-10 s each on 100 intervals, up to minutes for C2 on a refined
+# mesh (against ~0.3 s for one arm): a coarser grid.
 TWO_ARM_GRIP_GRID_PCT = tuple(range(100, 201, 20))
 FLARE_GRID_DEG = tuple(range(10, 81, 10))
 BAND_FRACTION = 0.02
