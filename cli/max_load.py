@@ -10,6 +10,7 @@ from .args import EXIT_OK, EXIT_SOLVER_FAILED, Parser, add_settings_arguments, s
 from .files import UserError, read_subject
 from .plan import progress_on_stderr
 from .plan_checks import blamed_file
+from .summary import build_line
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -76,7 +77,7 @@ def summary(source: str, settings, result) -> str:
                  f"{len(plan.violations)}")
     solver = plan.solver
     lines.append(f"  solver          {solver['status']}, {solver['iterations']} iterations, "
-                 f"solve {solver['solve_s']:.2f} s (NLP build {solver['build_s']:.2f} s)")
+                 f"solve {solver['solve_s']:.2f} s ({build_line(solver)})")
     lines.append(f"  status          {result.status}")
     return "\n".join(lines)
 

@@ -30,8 +30,7 @@ def summary(plan, out_dir, n_figures: int) -> str:
             lines.append(_curve_line(curve, unit, label, plan.objective))
     solver = plan.solver
     lines.append(f"  solver          {solver['status']}, {solver['iterations']} iterations, "
-                 f"solve {solver['solve_s']:.2f} s (model {solver['model_build_s']:.2f} s, "
-                 f"NLP build {solver['nlp_build_s']:.2f} s)")
+                 f"solve {solver['solve_s']:.2f} s ({build_line(solver)})")
     if "starts" in solver:
         lines.append(f"  starts          best of {len(solver['starts'])} initial guesses; all "
                      f"starts took {solver['all_starts_solve_s']:.2f} s")
@@ -47,11 +46,28 @@ def summary(plan, out_dir, n_figures: int) -> str:
     return "\n".join(lines)
 
 
+def build_line(solver: dict) -> str:
+    """What building the arm model and the NLP cost. A process builds each once and every
+    later start and curve point reuses them (planner.problems.kind.arm_model), so this
+    solve's own build times are ~0 after the first: the first builds are what was paid.
+    Plans from before the first-build fields keep their own times."""
+    model_s = solver.get("model_first_build_s", solver["model_build_s"])
+    nlp_s = solver.get("nlp_first_build_s", solver["nlp_build_s"])
+    how = "loaded compiled" if solver.get("nlp_compiled") else "built"
+    return f"model built in {model_s:.2f} s, NLP {how} in {nlp_s:.2f} s, once per process"
+
+
+def _cm(metres: float) -> str:
+    """Centimetres to 2 decimals without a "-0.00": the solver meets the chest bound only
+    to its tolerance (~1e-8 m), which is not a bar through the chest."""
+    return f"{round(100 * metres, 2) + 0.0:.2f}"
+
+
 def chest_line(chest: dict) -> str:
     start = ("starts on it" if chest["contact"] == "start" else
              f"starts {100 * chest['start_bar_above_chest_m']:.1f} cm above it")
     return (f"  chest           chest_depth_m {chest['chest_depth_m']:.3f} m above the shoulder "
-            f"joints; the bar {start}, lowest {100 * chest['lowest_bar_above_chest_m']:.2f} cm "
+            f"joints; the bar {start}, lowest {_cm(chest['lowest_bar_above_chest_m'])} cm "
             "above it")
 
 

@@ -58,6 +58,8 @@ def test_plan_each_example(example, tmp_path, capsys):
         assert key in plan
     assert set(plan["solver"]) >= {"status", "iterations", "model_build_s", "nlp_build_s",
                                    "solve_s"}
+    # The arm and NLP this process built (a later start reuses them and builds nothing).
+    assert plan["solver"]["model_first_build_s"] > 0 and plan["solver"]["nlp_first_build_s"] > 0
     assert plan["status"] == "solved" and plan["max_collocation_error"] < 1e-7
     assert (out / f"{name}-model-{'B2' if name == 'asymmetric' else 'B'}.urdf").read_text().startswith("<?xml")
 

@@ -92,6 +92,7 @@ def _run_json(tmp_path, name):
                             cwd=REPO, capture_output=True, text=True, check=True)
     plan = json.loads(result.stdout)
     for key in ("solve_s", "build_s", "model_build_s", "nlp_build_s", "nlp_first_build_s",
+                "model_first_build_s",
                 "time_split_s", "all_starts_solve_s"):
         plan["solver"].pop(key, None)
     for start in plan["solver"].get("starts", []):

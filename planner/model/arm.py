@@ -6,6 +6,7 @@ Pinocchio's q follows the kinematic chain; users read joints in the study's orde
 from __future__ import annotations
 
 import functools
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,6 +47,9 @@ class ArmModel:
     layout: urdf.ArmLayout
     dynamics: SymbolicDynamics
     parameters: np.ndarray     # the `model` input of the symbolic functions
+    # Seconds this arm took to build: plans in one process share it (planner.problems.kind.
+    # arm_model), so a later solve's own build time is ~0 and the summary shows this one.
+    build_s: float = 0.0
 
     @classmethod
     def build(cls, subject, model_name: str = urdf.DEFAULT_MODEL,
@@ -54,6 +58,7 @@ class ArmModel:
         angle, the gravity the arm feels (in the torso frame). A one-arm model holds half
         the bar load at its hand; two-arm models carry the bar through hand forces
         (planner.problems.two_arm)."""
+        start = time.perf_counter()
         limits = exercise.limits() if exercise is not None else None
         arm = urdf.layout(model_name)
         # Half the bar (or one of two dumbbells) per hand.
@@ -65,8 +70,9 @@ class ArmModel:
             model.gravity.linear = np.array(exercise.gravity_in_torso_frame())
         topology = topology_of(model, arm.hands)
         dynamics = dynamics_for(topology)
-        return cls(subject, model_name, inertia, text, model, arm, dynamics,
-                   model_parameters(model, topology))
+        parameters = model_parameters(model, topology)
+        return cls(subject, model_name, inertia, text, model, arm, dynamics, parameters,
+                   time.perf_counter() - start)
 
     # --- strength ----------------------------------------------------------------------
     def capacity_Nm(self) -> np.ndarray:

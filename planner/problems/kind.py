@@ -106,5 +106,6 @@ def solve_once(kind: ProblemKind, subject, settings: PlanSettings, warm_start=No
                                  decisions=decisions)
     timings = {"build_s": model_build_s + nlp_build_s, "model_build_s": model_build_s,
                "nlp_build_s": nlp_build_s, "nlp_compiled": problem.ocp.compiled,
-               "nlp_first_build_s": problem.ocp.build_s, "yaw_guess_rad": yaw_guess_rad}
+               "nlp_first_build_s": problem.ocp.build_s,
+               "model_first_build_s": arm.build_s, "yaw_guess_rad": yaw_guess_rad}
     return kind.report(ctx, solution, problem.ocp, timings)
