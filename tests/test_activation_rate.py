@@ -1,13 +1,14 @@
 """Muscle plans' activations change no faster than the cited activation dynamics allow
 (planner/problems/activation_rate.py): the exact rise and fall of first-order dynamics
-lie on the bound, a jump from full to no activation in one interval is refused."""
+are its extreme steps, a jump from full to no activation in one interval is refused."""
 from types import SimpleNamespace
 
 import numpy as np
 import pytest
 
 from planner.inputs.settings import PlanSettings
-from planner.problems.activation_rate import ENTRY, activation_rate
+from planner.problems.activation_rate import (ENTRY, activation_rate, reachable, step_bounds,
+                                              step_guess)
 from planner.validation import constant
 
 TAU_A = constant(ENTRY, "activation_time_constant_s")
@@ -15,34 +16,55 @@ TAU_D = constant(ENTRY, "deactivation_time_constant_s")
 DT = 0.02
 
 
-def rows(activations):
-    """The constraint's rows (interval, [fall row per muscle, rise row per muscle])."""
-    a = np.asarray(activations, float)
-    ocp = SimpleNamespace(N=len(a) - 1, dt=DT, u=lambda k: a[k])
-    term = activation_rate(a.shape[1])
+def rows(activations, steps):
+    """The equality's rows (interval, muscle) of activations and their steps."""
+    a, s = np.asarray(activations, float), np.asarray(steps, float)
+    u = np.hstack([a, s])
+    ocp = SimpleNamespace(N=len(a) - 1, dt=DT, u=lambda k: u[k])
+    term = activation_rate(a.shape[1], a.shape[1])
     built = term.build(ocp, {"activation_time_constant_s": TAU_A,
                              "deactivation_time_constant_s": TAU_D})
     return np.array([np.asarray(built[k]).ravel() for k in range(ocp.N)])
 
 
-def test_the_fastest_rise_and_fall_of_the_dynamics_are_on_the_bound():
+def test_the_fastest_rise_and_fall_of_the_dynamics_are_steps_1_and_0():
     t = DT * np.arange(6)
     rise = 1 - np.exp(-t / TAU_A)            # excitation 1 from rest
     fall = 0.9 * np.exp(-t / TAU_D)          # excitation 0 from 0.9
-    got = rows(np.column_stack([rise, fall]))
-    assert got.min() > -1e-12
-    assert np.allclose(got[:, 2], 0.0, atol=1e-12)     # muscle 0 rises as fast as it can
-    assert np.allclose(got[:, 1], 0.0, atol=1e-12)     # muscle 1 falls as fast as it can
+    a = np.column_stack([rise, fall])
+    steps = np.column_stack([np.ones(6), np.zeros(6)])
+    assert np.allclose(rows(a, steps), 0.0, atol=1e-12)
+    assert np.allclose(step_guess(a, DT)[:-1], steps[:-1], atol=1e-12)
 
 
-@pytest.mark.parametrize("jump, violated", [((1.0, 0.0), 0), ((0.0, 1.0), 1),
-                                            ((0.5, 0.5), None)])
-def test_a_jump_no_muscle_can_make_is_refused(jump, violated):
-    got = rows(np.array(jump)[:, None])[0]
-    if violated is None:
-        assert got.min() >= 0
-    else:
-        assert got[violated] < -0.2 and got[1 - violated] >= 0
+def test_every_reachable_history_has_its_steps_and_only_those():
+    """Activations built from random steps in [0, 1] give those steps back (step_guess),
+    and the equality holds with them; another step breaks it."""
+    rng = np.random.default_rng(5)
+    s = rng.uniform(0, 1, (30, 4))
+    a = [rng.uniform(0, 1, 4)]
+    for k in range(29):
+        low, high = reachable(a[-1], DT, TAU_A, TAU_D)
+        a.append(low + s[k] * (high - low))
+    a = np.array(a)
+    got = step_guess(a, DT)
+    assert np.allclose(got[:-1], s[:-1], atol=1e-9) and np.all(got[-1] == 0)
+    assert np.abs(rows(a, got)).max() < 1e-12
+    assert np.abs(rows(a, np.clip(got + 0.1, 0, 1))).max() > 1e-3
+
+
+@pytest.mark.parametrize("jump", [(1.0, 0.0), (0.0, 1.0)])
+def test_a_jump_no_muscle_can_make_has_no_step(jump):
+    """From full to no activation (or back) in one 20 ms interval: the row is affine in
+    the step and has one sign at both ends of [0, 1], so no step in the bounds makes it."""
+    a = np.array(jump)[:, None]
+    ends = [rows(a, [[s], [0.0]])[0, 0] for s in (0.0, 1.0)]
+    assert ends[0] * ends[1] > 0 and min(map(abs, ends)) > 0.2
+
+
+def test_the_steps_are_in_0_1_and_the_last_knots_unused():
+    low, high = step_bounds(5, 3)
+    assert np.all(low == 0) and np.all(high[:-1] == 1) and np.all(high[-1] == 0)
 
 
 # --- on solved muscle plans ---------------------------------------------------------------

@@ -71,10 +71,13 @@ def test_the_ocp_joint_torques_are_the_muscle_layers(small):
     rng = np.random.default_rng(3)
     low, high = arm.limits()[:2]
     x = np.hstack([rng.uniform(low, high, (5, arm.nq)), rng.normal(0, 1, (5, arm.nq))])
-    u = np.hstack([rng.uniform(0, 1, (5, len(muscles.names))), rng.normal(0, 2, (5, arm.nq))])
+    n = len(muscles.names)
+    # activations, reserves, and activation steps (which make no torque)
+    u = np.hstack([rng.uniform(0, 1, (5, n)), rng.normal(0, 2, (5, arm.nq)),
+                   rng.uniform(0, 1, (5, n))])
     values, _ = nlp_numbers(ocp, ctx)
     got = ocp.numeric_joint_torques(x, u, values)
-    n = len(muscles.names)
+    u = u[:, :n + arm.nq]
     for k in range(5):
         q, v = x[k, :arm.nq], x[k, arm.nq:]
         want = muscles.torques_Nm(u[k, :n], q, v, u[k, n:])
@@ -88,7 +91,10 @@ def test_static_guess_holds_each_pose_against_gravity(small):
     arm, settings, ctx, ocp = small
     x, u, _ = MUSCLE_ARM.guess(ctx, None)
     n = len(ctx.muscles.names)
+    assert u.shape == (len(x), 2 * n + arm.nq)
     assert np.all((u[:, :n] >= 0) & (u[:, :n] <= 1))
+    assert np.all((u[:, n + arm.nq:] >= 0) & (u[:, n + arm.nq:] <= 1))
+    u = u[:, :n + arm.nq]           # the steps tie consecutive activations, no torque
     for state, control in zip(x, u):
         q = state[:arm.nq]
         tau = ctx.muscles.torques_Nm(control[:n], q, np.zeros(arm.nq), control[n:])
@@ -107,10 +113,14 @@ def test_bounds_activations_and_reserves(small):
     arm, settings, ctx, ocp = small
     (_, _), (low, high) = MUSCLE_ARM.bounds(ctx)
     n = len(ctx.muscles.names)
-    assert low.shape == (5, n + arm.nq) and np.all(low[:, :n] == 0) and np.all(high[:, :n] == 1)
+    assert low.shape == (5, 2 * n + arm.nq) and np.all(low[:, :n] == 0)
+    assert np.all(high[:, :n] == 1)
+    steps = slice(n + arm.nq, None)     # activation steps in [0, 1], the last knot's unused
+    assert np.all(low[:, steps] == 0) and np.all(high[:-1, steps] == 1)
+    assert np.all(high[-1, steps] == 0)
     capped = type(MUSCLE_ARM)(reserve_limit_Nm=1e-3)
     (_, _), (low, high) = capped.bounds(capped.context(ctx.subject, arm, settings))
-    assert np.all(high[:, n:] == 1e-3) and np.all(low[:, n:] == -1e-3)
+    assert np.all(high[:, n:n + arm.nq] == 1e-3) and np.all(low[:, n:n + arm.nq] == -1e-3)
 
 
 def test_joint_loads_at_a_static_hold(small):

@@ -86,7 +86,8 @@ class MaxLoadProblem:
             # paused press starts in static equilibrium (planner.problems.still_ends; its
             # lockout cannot: the model's elbow flexors have almost no lever at full
             # extension, README).
-            constraints += [activation_rate(actuation.n_muscles), still_ends(end=False)]
+            constraints += [activation_rate(actuation.n_muscles, actuation.steps_from),
+                            still_ends(end=False)]
             # Its knots' accelerations smoothed as the torque kind's torques are
             # (load_decision.acceleration_smoothing, weighted on its own).
             smoothing = [acceleration_smoothing()]

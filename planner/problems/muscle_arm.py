@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy.optimize import lsq_linear
@@ -25,7 +25,7 @@ from ..report.joint_loads import joint_loads
 from ..report.muscle_strength import muscle_sticking
 from ..report.plan import Plan
 from . import bench_terms, muscle_terms
-from .activation_rate import activation_rate
+from .activation_rate import activation_rate, step_bounds, step_guess
 from .still_ends import still_ends
 from .checks import check_settings, check_start_above_floor
 from .formulation import initial_guess, state_bounds, trajectory_guess
@@ -89,7 +89,7 @@ class MuscleProblem:
         constraints = [t for t in bench_terms.one_arm_terms(ocp, planar=False)
                        if t.kind != "cost"]
         # Activations change no faster than a muscle's (planner.problems.activation_rate).
-        constraints.append(activation_rate(n))
+        constraints.append(activation_rate(n, actuation.steps_from))
         if still_start:     # as max-load's lift (planner.problems.still_ends)
             constraints.append(still_ends(end=False))
         for term in (constraints + muscle_terms.effort_terms(n)
@@ -188,8 +188,9 @@ class MuscleOneArm:
                                                             ctx.start_yaw)
         reserve = np.minimum(tau_high, ctx.reserve_limit_Nm)
         knots, n = len(x_low), len(ctx.muscles.names)
-        low = np.hstack([np.zeros((knots, n)), -reserve])
-        high = np.hstack([np.ones((knots, n)), reserve])
+        step_low, step_high = step_bounds(knots, n)
+        low = np.hstack([np.zeros((knots, n)), -reserve, step_low])
+        high = np.hstack([np.ones((knots, n)), reserve, step_high])
         return (x_low, x_high), (low, high)
 
     def guess(self, ctx: MuscleContext, warm_start) -> tuple:
@@ -205,7 +206,8 @@ class MuscleOneArm:
 
 def static_guess(ctx: MuscleContext, x: np.ndarray) -> np.ndarray:
     """Activations that hold each knot's pose against gravity (bounded least squares on
-    R^T F(a) = gravity torque, force affine in a), and the reserve that closes the gap."""
+    R^T F(a) = gravity torque, force affine in a), the reserve that closes the gap, and
+    the activation steps between them (planner.problems.activation_rate)."""
     muscles, nq = ctx.muscles, ctx.arm.nq
     out = []
     for state in x:
@@ -222,7 +224,9 @@ def static_guess(ctx: MuscleContext, x: np.ndarray) -> np.ndarray:
         reserve = needed - muscles.torques_Nm(a, q, v)
         limit = min(ctx.reserve_limit_Nm, 1e9)
         out.append(np.concatenate([a, np.clip(reserve, -limit, limit)]))
-    return np.array(out)
+    out = np.array(out)
+    dt = ctx.settings.duration / ctx.settings.intervals
+    return np.hstack([out, step_guess(out[:, :len(muscles.names)], dt)])
 
 
 def report_muscle_plan(ctx: MuscleContext, solution, ocp, timings: dict) -> Plan:
@@ -230,6 +234,8 @@ def report_muscle_plan(ctx: MuscleContext, solution, ocp, timings: dict) -> Plan
     included), the activations and reserves, the joint loads, each cost term's share of
     the objective; a reserve over RESERVE_LIMIT_NM anywhere fails the plan."""
     muscles, arm, n = ctx.muscles, ctx.arm, len(ctx.muscles.names)
+    # The activations and reserves (the steps only tie consecutive activations).
+    solution = replace(solution, u=solution.u[:, :n + arm.nq])
 
     def torque_of(q, v, u):
         return muscles.torques_Nm(u[:n], q, v, u[n:])

@@ -87,7 +87,9 @@ def plan_weights(subject, settings) -> dict:
 
 @dataclass(frozen=True)
 class MuscleActuation:
-    """planner.ocp.problem's actuation: u = (activations, reserves); tau = R^T F + r."""
+    """planner.ocp.problem's actuation: u = (activations, reserves, activation steps);
+    tau = R^T F + r. The steps (planner.problems.activation_rate) set how the next knot's
+    activations follow from these; they make no torque."""
     functions: object            # planner.muscles.arm.MuscleFunctions
     n_muscles: int
     nq: int
@@ -96,6 +98,11 @@ class MuscleActuation:
 
     @property
     def size(self) -> int:
+        return 2 * self.n_muscles + self.nq
+
+    @property
+    def steps_from(self) -> int:
+        """The first control column of the activation steps."""
         return self.n_muscles + self.nq
 
     @property
@@ -104,7 +111,7 @@ class MuscleActuation:
                 Parameter("muscle_props", self.n_props, lambda ctx: ctx.muscles.props))
 
     def torques(self, q, v, u, p):
-        a, reserve = u[:self.n_muscles], u[self.n_muscles:]
+        a, reserve = u[:self.n_muscles], u[self.n_muscles:self.steps_from]
         return self.functions.forces.torques(a, q, v, reserve, p["model"], p["muscle_paths"],
                                              p["muscle_props"])
 
@@ -126,7 +133,7 @@ def effort_terms(n_muscles: int) -> list:
         cost("muscle_effort", lambda ocp, p: p["effort_weight"] * ocp.integrate_control_cost(
             lambda u: ca.sum1(u[:n_muscles] ** EFFORT_EXPONENT)), [_weight("effort")]),
         cost("reserve", lambda ocp, p: p["reserve_weight"] * ocp.integrate_control_cost(
-            lambda u: ca.sumsqr(u[n_muscles:])), [_weight("reserve")]),
+            lambda u: ca.sumsqr(u[n_muscles:n_muscles + ocp.nq])), [_weight("reserve")]),
         cost("joint_speed", lambda ocp, p: p["joint_speed_weight"] * terms.joint_speed(ocp),
              [Parameter("joint_speed_weight", 1, lambda ctx: ctx.muscle_weights["joint_speed"]
                         * FORMULATION_INTERVALS / ctx.settings.intervals)]),
