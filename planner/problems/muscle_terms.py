@@ -1,7 +1,8 @@
 """The muscle-driven arm's pieces on the collocation problem (issue 14, parts 3 and 5):
-its actuation (controls = activations and one reserve torque per joint; joint torque
-R^T F(a, q, v) + reserve), its cost terms (muscle effort, the reserve penalty, and the
-joint-load terms that protect a painful or injured joint) and their weights.
+its actuation (controls = activations, one reserve torque per joint, and the activation
+steps of planner.problems.activation_rate; joint torque R^T F(a, q, v) + reserve), its cost
+terms (muscle effort, the reserve penalty, and the joint-load terms that protect a painful
+or injured joint) and their weights.
 
 Activations are the controls (no activation states): 20 ms intervals cannot resolve the
 15/60 ms time constants (planner/muscles/README.md). Every number a term needs is an NLP
