@@ -4,7 +4,8 @@ rank. A diagnosis, not a benchmark: nothing here is asserted.
 
     python benchmarks/diagnose_c2_max_load.py GRIP_PCT INTERVALS [option=value ...]
 
-options: `max_iter=K` (stop IPOPT after K iterations: the Jacobian is then taken at that
+options: `level_tol=M` (the bar-level and square band, m; 0: the equalities they were
+before 2026-12-20), `max_iter=K` (stop IPOPT after K iterations: the Jacobian is then taken at that
 iterate; 0 = at the guess), `free_last_level=1` (the bar-level rows of the last knot
 unbounded for a symmetric lifter: they have no gradient at lockout), `rank=1` (print the 8 smallest singular values of the
 equality Jacobian on its free columns, and the rows they live on), `reg=1e-3` (the
@@ -122,6 +123,22 @@ def smallest_singular_values(captured, at_guess: bool) -> None:
             f"{names[j]} ({vectors[j, i]:+.2f})" for j in top))
 
 
+def bar_tilt(plan) -> None:
+    """How far the plan uses the bar's level and square band: the hands' height and
+    fore-aft differences (mm), the tilt (deg) and the tilt's largest angular acceleration
+    (rad/s^2, by finite differences of the knots), the bar's rotational inertia's share."""
+    hands = {h: np.array(p) for h, p in plan.bar["hands_m"].items()}
+    gap = hands["left_hand"] - hands["right_hand"]
+    width = np.linalg.norm(gap, axis=1)
+    tilt = np.arcsin(gap[:, 2] / width)
+    dt = np.diff(np.asarray(plan.time_s, float))
+    rate = np.diff(tilt) / dt
+    accel = np.diff(rate) / (0.5 * (dt[1:] + dt[:-1]))
+    print(f"  bar: height difference max {1e3 * np.abs(gap[:, 2]).max():.4f} mm, fore-aft "
+          f"{1e3 * np.abs(gap[:, 0]).max():.4f} mm, tilt max {np.degrees(np.abs(tilt)).max():.4f}"
+          f" deg, tilt acceleration max {np.abs(accel).max():.3g} rad/s^2")
+
+
 def main(argv) -> None:
     grip, intervals = float(argv[0]), int(argv[1])
     options = dict(a.split("=", 1) for a in argv[2:])
@@ -129,6 +146,8 @@ def main(argv) -> None:
     want_rank = options.pop("rank", "0") == "1"
     if options.pop("free_last_level", "0") == "1":
         free_last_level()
+    if "level_tol" in options:
+        two_arm.BAR_LEVEL_TOLERANCE_M = float(options.pop("level_tol"))
     if "reg" in options:
         load_decision.REGULARISATION = float(options.pop("reg"))
     two_arm.IPOPT_TWO_ARM["ipopt.print_level"] = 5
@@ -146,6 +165,7 @@ def main(argv) -> None:
     capacity, tau = plan.strength.get("capacity_Nm") or {}, np.abs(np.asarray(plan.tau_Nm))
     print("  peak torque / strength:", {j: round(float(tau[:, i].max() / capacity[j]), 4)
                                         for i, j in enumerate(plan.joints) if j in capacity})
+    bar_tilt(plan)
     active_set(captured, intervals)
     if want_rank:
         smallest_singular_values(captured, at_guess=options.get("max_iter") == "0")

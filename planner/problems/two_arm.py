@@ -1,8 +1,8 @@
 """Both arms on one rigid bar (Models B2 and C2).
 
 The bar is a rigid body of the subject's bar load, carried by the two hands. It stays
-horizontal and square (equal hand heights and fore-aft positions at every knot) with a
-fixed hand separation (the grip). How its weight splits between the hands is not fixed:
+horizontal and square (equal hand heights and fore-aft positions at every knot, within
+BAR_LEVEL_TOLERANCE_M) with a fixed hand separation (the grip). How its weight splits between the hands is not fixed:
 each hand's wrench on the arm is a decision at every knot and midpoint, tied to the
 bar's Newton-Euler equations:
 
@@ -81,6 +81,16 @@ SIDES = urdf.generator.SIDES
 # B2 at 140 %) with mirrored joints' efforts 1.5e-3 N·m·s apart; at 1e-8 they agree
 # within 1e-3 and asymmetric B2 still takes 37 iterations (its last step already met it).
 # Measured on a shared 2-core machine: benchmarks/bench_two_arm.py.
+# The bar is level and square within this band (m) of the hands' height and fore-aft
+# difference (ASSUMED, a modelling choice: a tilt of at most atan(1 mm / grip), 0.14 deg
+# at a 0.41 m grip, 0.07 deg at 0.82 m). Not exactly: near lockout both hands' heights are
+# at their maximum over the joints (straight arms), so the height rows' gradients vanish
+# (at the last knot, where the held pitches and elbows fix the hands, both rows have
+# none): as equalities the equality Jacobian lost rank (loaded.yaml, C2 max-load, 100
+# intervals: singular values 0, 0, then 2.5e-8..3e-6 on knots 70-99's height rows) and
+# IPOPT failed. No equality avoids it (straight-armed hands at equal height form a cone,
+# not a surface); a band's rows get IPOPT's slacks. The bar's rotational inertia is left out.
+BAR_LEVEL_TOLERANCE_M = 1e-3
 IPOPT_TWO_ARM = {"ipopt.nlp_scaling_method": "none", "ipopt.mu_strategy": "adaptive",
                  "ipopt.tol": 1e-8}
 # The initial guess without a warm start: from the lead arm's one-arm plan
@@ -163,7 +173,7 @@ def two_arm_terms(ocp, load=None) -> list:
                                  [names.index(f"{side}_elbow") for side in SIDES]),
         constraint("bar level and square", lambda ocp, p: {k: gap(k)[[0, 2]]
                                                             for k in range(N + 1)},
-                   lambda ctx: (0.0, 0.0), "m"),
+                   lambda ctx: (-BAR_LEVEL_TOLERANCE_M, BAR_LEVEL_TOLERANCE_M), "m"),
         constraint("bar lateral drift",
                    lambda ocp, p: {k: centre(ocp.q(k))[1] - centre(ocp.q(0))[1]
                                    for k in range(1, N + 1)},
