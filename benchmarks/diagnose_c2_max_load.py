@@ -10,7 +10,8 @@ iterate; 0 = at the guess), `free_last_level=1` (the bar-level rows of the last 
 unbounded for a symmetric lifter: they have no gradient at lockout), `rank=1` (print the 8 smallest singular values of the
 equality Jacobian on its free columns, and the rows they live on), `reg=1e-3` (the
 effort regularisation of planner.problems.load_decision), any other IPOPT option
-(`mu_strategy=monotone`, `nlp_scaling_method=gradient-based`). Subject:
+(`mu_strategy=monotone`, `nlp_scaling_method=gradient-based`), `adaptive=1` (the
+plan's adaptive barrier update instead of the max-load's monotone one). Subject:
 examples/loaded.yaml (`subject=NAME` for examples/NAME.yaml); one start, no refinement.
 Measured 2026-12-19 (C2, 100 %, 100 intervals): see README, max-load.
 """
@@ -26,6 +27,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO))
 
 import planner.problems.load_decision as load_decision      # noqa: E402
+import planner.problems.max_load_two_arm as max_load_two_arm  # noqa: E402
 import planner.problems.two_arm as two_arm                  # noqa: E402
 from cli.files import read_subject                           # noqa: E402
 from planner.inputs.settings import PlanSettings             # noqa: E402
@@ -146,13 +148,17 @@ def main(argv) -> None:
     want_rank = options.pop("rank", "0") == "1"
     if options.pop("free_last_level", "0") == "1":
         free_last_level()
+    if options.pop("adaptive", "0") == "1":        # the plan's barrier update (as before)
+        max_load_two_arm.IPOPT_MAX_LOAD.pop("ipopt.mu_strategy")
     if "level_tol" in options:
         two_arm.BAR_LEVEL_TOLERANCE_M = float(options.pop("level_tol"))
     if "reg" in options:
         load_decision.REGULARISATION = float(options.pop("reg"))
     two_arm.IPOPT_TWO_ARM["ipopt.print_level"] = 5
     for key, text in options.items():
+        # The max-load's own options go over the two-arm ones: an option given here, over both.
         two_arm.IPOPT_TWO_ARM[f"ipopt.{key}"] = _value(text)
+        max_load_two_arm.IPOPT_MAX_LOAD[f"ipopt.{key}"] = _value(text)
     captured = _capture()
     settings = PlanSettings(model="C2", grip=grip, intervals=intervals, starts=1, refine=False)
     started = time.perf_counter()

@@ -27,11 +27,18 @@ from ..ocp.term import cost
 from ..report.plan import Plan
 from .kind import Context
 from .load_decision import LOAD_DECISION, MAX_LOAD_KG, regularised
-from .two_arm import BimanualProblem, TwoArms, two_arm_terms
+from .two_arm import IPOPT_TWO_ARM, BimanualProblem, TwoArms, two_arm_terms
 
 # The first guess of the load: this share of the heaviest bar the joint strengths hold
 # still along the guessed path (ASSUMED, numerical, as planner.problems.max_load_arm's).
 GUESS_FRACTION = 0.5
+# The two-arm options with IPOPT's monotone barrier update: with the adaptive one (the
+# plan's) loaded.yaml's C2 max-load at 100 %, 100 intervals, crawled once the bar's level
+# rows were a band (33.3 -> 61.5 kg in 158 iterations, the barrier parameter at its floor
+# 1e-11 from iteration 40 on, steps along the strength bounds); monotone: 98.40 kg,
+# strength-limited, 807 iterations (Solved_To_Acceptable_Level). Measured with
+# benchmarks/diagnose_c2_max_load.py; with the level rows as equalities neither converged.
+IPOPT_MAX_LOAD = {"ipopt.mu_strategy": "monotone"}
 
 
 def max_load_terms(ocp) -> list:
@@ -47,7 +54,7 @@ def max_load_terms(ocp) -> list:
 @functools.lru_cache(maxsize=4)
 def max_load_two_arm_problem(topology, intervals, scheme, max_iterations) -> BimanualProblem:
     return BimanualProblem(dynamics_for(topology), intervals, scheme, max_iterations,
-                           terms=max_load_terms)
+                           terms=max_load_terms, ipopt={**IPOPT_TWO_ARM, **IPOPT_MAX_LOAD})
 
 
 def capacity_chain(arm: ArmModel) -> np.ndarray:

@@ -7,8 +7,8 @@ each hand's wrench on the arm is a decision at every knot and midpoint, tied to 
 bar's Newton-Euler equations:
 
     forces:  -(F_right + F_left) = m (a_bar - g)         (3 equations)
-    moments: sum_i (p_i - c) x (-F_i) = 0                 (about the bar's fore-aft and
-                                                           vertical axes)
+    moments: sum_i (p_i - c) x (-F_i) = I alpha           (about the bar's fore-aft and
+                                                           vertical axes; bar_inertia)
     rigid:   a_left_hand,y - a_right_hand,y = 0           (along the bar)
 
 Each hand pushes on the bar at one point with a force of three components: fore-aft,
@@ -49,6 +49,7 @@ from ..ocp.problem import OptimalControlProblem
 from ..report import quantities
 from ..report.assemble import grip_flags, solution_plan
 from ..report.plan import Plan
+from .bar_inertia import moment_rows
 from .bar_reach import check_bar_reach
 from .grip_friction import friction_terms
 from .checks import check_settings
@@ -82,15 +83,15 @@ SIDES = urdf.generator.SIDES
 # within 1e-3 and asymmetric B2 still takes 37 iterations (its last step already met it).
 # Measured on a shared 2-core machine: benchmarks/bench_two_arm.py.
 # The bar is level and square within this band (m) of the hands' height and fore-aft
-# difference (ASSUMED, a modelling choice: a tilt of at most atan(1 mm / grip), 0.14 deg
-# at a 0.41 m grip, 0.07 deg at 0.82 m). Not exactly: near lockout both hands' heights are
-# at their maximum over the joints (straight arms), so the height rows' gradients vanish
+# difference (ASSUMED, a modelling choice: a tilt of at most atan(0.1 mm / grip), 0.014
+# deg at a 0.41 m grip, 0.007 deg at 0.82 m). Not exactly: near lockout both hands' heights
+# are at their maximum over the joints (straight arms), so the height rows' gradients vanish
 # (at the last knot, where the held pitches and elbows fix the hands, both rows have
 # none): as equalities the equality Jacobian lost rank (loaded.yaml, C2 max-load, 100
 # intervals: singular values 0, 0, then 2.5e-8..3e-6 on knots 70-99's height rows) and
 # IPOPT failed. No equality avoids it (straight-armed hands at equal height form a cone,
-# not a surface); a band's rows get IPOPT's slacks. The bar's rotational inertia is left out.
-BAR_LEVEL_TOLERANCE_M = 1e-3
+# not a surface); a band's rows get IPOPT's slacks. A tilt needs a moment (bar_inertia).
+BAR_LEVEL_TOLERANCE_M = 1e-4
 IPOPT_TWO_ARM = {"ipopt.nlp_scaling_method": "none", "ipopt.mu_strategy": "adaptive",
                  "ipopt.tol": 1e-8}
 # The initial guess without a warm start: from the lead arm's one-arm plan
@@ -151,8 +152,7 @@ def two_arm_terms(ocp, load=None) -> list:
         mass = p["bar_mass_kg"] if load is None else load
         force = -(W[:3, 0] + W[:3, 1]) - mass * (a_bar - p["gravity"])
         moment = sum(ca.cross(h[:, i] - c, -W[:3, i]) for i in range(2))
-        # About its own axis the point forces have no moment.
-        return ca.vertcat(force, moment[0], moment[2], acc[1, 1] - acc[1, 0])
+        return ca.vertcat(force, *moment_rows(moment, h, acc, mass), acc[1, 1] - acc[1, 0])
 
     def at_midpoints(ocp, p):
         n = ocp.nq
@@ -190,10 +190,10 @@ def two_arm_terms(ocp, load=None) -> list:
 
 class BimanualProblem:
     """The two-arm NLP of one problem shape, built once: `terms(ocp)` its terms (the
-    plan's; max-load's are planner.problems.max_load_two_arm's)."""
+    plan's; max-load's are planner.problems.max_load_two_arm's), `ipopt` its options."""
 
     def __init__(self, dynamics, intervals: int, scheme: str, max_iterations: int,
-                 terms=two_arm_terms):
+                 terms=two_arm_terms, ipopt=IPOPT_TWO_ARM):
         contact = dynamics.contact_torques
         ocp = self.ocp = OptimalControlProblem(
             dynamics, intervals, scheme, "implicit", max_iterations,
@@ -201,7 +201,7 @@ class BimanualProblem:
             wrench_torques=lambda q, w, model: contact(q, _hand_wrenches(w), model))
         for term in terms(ocp):
             ocp.add_term(term)
-        ocp.ipopt_options.update(IPOPT_TWO_ARM)
+        ocp.ipopt_options.update(ipopt)
         ocp.build()
 
 
