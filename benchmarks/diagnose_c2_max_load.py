@@ -139,6 +139,10 @@ def bar_tilt(plan) -> None:
     print(f"  bar: height difference max {1e3 * np.abs(gap[:, 2]).max():.4f} mm, fore-aft "
           f"{1e3 * np.abs(gap[:, 0]).max():.4f} mm, tilt max {np.degrees(np.abs(tilt)).max():.4f}"
           f" deg, tilt acceleration max {np.abs(accel).max():.3g} rad/s^2")
+    push = {side: np.array(f) for side, f in plan.bar["lateral_force_N"].items()}
+    print("  push along the bar (N, + outward): " + ", ".join(
+        f"{side} mean {f.mean():+.1f}, min {f.min():+.1f}, max {f.max():+.1f}"
+        for side, f in push.items()) + f"; grip {plan.grip_width_pct:.2f} %")
 
 
 def main(argv) -> None:

@@ -12,7 +12,7 @@ import pytest
 from cli.summary import summary
 from planner.inputs.settings import PlanSettings
 from planner.inputs.subject import study_subject
-from planner.problems.two_arm import lateral_pushes, torso_hand_forces
+from planner.problems.two_arm import BAR_LEVEL_TOLERANCE_M, lateral_pushes, torso_hand_forces
 from planner.report.plan import Plan
 from planner.solve.multistart import plan
 
@@ -85,6 +85,10 @@ def test_two_arm_plan_reports_the_hands_forces_and_balances_the_bar_along_its_ax
     # (right - left) = the y force on the bar's hands summed = -m a_y (world y = torso y)
     np.testing.assert_allclose((right - left)[1:-1], -40.0 * lateral_acceleration,
                                atol=0.05 * 40.0 * 9.81)
-    # World-axis forces agree with the pushes along the bar (the bar lies along y).
-    np.testing.assert_allclose(forces[:, 1], right, atol=1e-6)
-    np.testing.assert_allclose(-forces[:, 4], left, atol=1e-6)
+    # World-axis forces agree with the pushes along the bar: the bar lies along y, up to
+    # its level band's tilt and yaw (at most sqrt(2) band / separation rad, times the
+    # force across the bar; measured 0.039 N at a 0.1 mm band).
+    turn = np.sqrt(2) * BAR_LEVEL_TOLERANCE_M / min(p.bar["hand_separation_m"])
+    across = np.abs(forces).max()
+    np.testing.assert_allclose(forces[:, 1], right, atol=turn * across + 1e-6)
+    np.testing.assert_allclose(-forces[:, 4], left, atol=turn * across + 1e-6)

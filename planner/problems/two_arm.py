@@ -7,8 +7,8 @@ each hand's wrench on the arm is a decision at every knot and midpoint, tied to 
 bar's Newton-Euler equations:
 
     forces:  -(F_right + F_left) = m (a_bar - g)         (3 equations)
-    moments: sum_i (p_i - c) x (-F_i) = I alpha           (about the bar's fore-aft and
-                                                           vertical axes; bar_inertia)
+    moments: sum_i (p_i - c) x (-F_i) = 0                 (about the bar's fore-aft and
+                                                           vertical axes)
     rigid:   a_left_hand,y - a_right_hand,y = 0           (along the bar)
 
 Each hand pushes on the bar at one point with a force of three components: fore-aft,
@@ -21,14 +21,13 @@ grip itself is set at the start, where both arms are at rest). Held only as posi
 the knots, the rigidity left the knot and midpoint accelerations free in a direction the
 collocation barely sees, and the squeeze balanced it: plans with 10 kN squeezes that
 failed re-simulation. The six force components per knot follow from the bar's motion
-through the six equations above: the split is part of the solution, and for a bar loaded at its centre
-the moment balance makes the two vertical forces equal whatever the arms -- a rigid bar
-held at two points cannot shift load to one hand. (Letting the hands twist the bar, with
+through the six equations above: for a bar loaded at its centre the moment balance makes
+the vertical forces equal (up to the level band's tilt times the pushes along the bar). (Letting the hands twist the bar, with
 couples, was tried: even a symmetric lifter then "bends the bar" with equal and opposite
 couples and the plan departs from the one-arm model, so couples are left out.) The
 arm's torques satisfy RNEA(q, v, a) - J^T w = u.
 
-With a symmetric subject each hand carries exactly half the bar; the push along the bar
+With a symmetric subject each hand carries half the bar; the push along the bar
 lets the plan cost less than two one-arm plans (tests/test_issue7.py). The bar's lateral
 drift must be the soft band: with none ('exact') a symmetric plan ran into IPOPT's
 iteration limit (3000), so 'exact' is refused.
@@ -49,7 +48,7 @@ from ..ocp.problem import OptimalControlProblem
 from ..report import quantities
 from ..report.assemble import grip_flags, solution_plan
 from ..report.plan import Plan
-from .bar_inertia import moment_rows
+from .bar_inertia import tilt_report
 from .bar_reach import check_bar_reach
 from .grip_friction import friction_terms
 from .checks import check_settings
@@ -90,7 +89,7 @@ SIDES = urdf.generator.SIDES
 # none): as equalities the equality Jacobian lost rank (loaded.yaml, C2 max-load, 100
 # intervals: singular values 0, 0, then 2.5e-8..3e-6 on knots 70-99's height rows) and
 # IPOPT failed. No equality avoids it (straight-armed hands at equal height form a cone,
-# not a surface); a band's rows get IPOPT's slacks. A tilt needs a moment (bar_inertia).
+# not a surface); a band's rows get IPOPT's slacks. What a tilt leaves out: bar_inertia.
 BAR_LEVEL_TOLERANCE_M = 1e-4
 IPOPT_TWO_ARM = {"ipopt.nlp_scaling_method": "none", "ipopt.mu_strategy": "adaptive",
                  "ipopt.tol": 1e-8}
@@ -152,7 +151,7 @@ def two_arm_terms(ocp, load=None) -> list:
         mass = p["bar_mass_kg"] if load is None else load
         force = -(W[:3, 0] + W[:3, 1]) - mass * (a_bar - p["gravity"])
         moment = sum(ca.cross(h[:, i] - c, -W[:3, i]) for i in range(2))
-        return ca.vertcat(force, *moment_rows(moment, h, acc, mass), acc[1, 1] - acc[1, 0])
+        return ca.vertcat(force, moment[0], moment[2], acc[1, 1] - acc[1, 0])
 
     def at_midpoints(ocp, p):
         n = ocp.nq
@@ -353,6 +352,7 @@ def _to_plan(arm, settings, weights, solution, ocp, timings) -> Plan:
         bound_flags=grip_flags(settings, grip_pct, None),
         bar=_bar_report(arm, hands, w, to_world, arm.hand_positions(q, "left_hand")
                         - arm.hand_positions(q, "right_hand")))
+    result.bar["tilt"] = tilt_report(result.bar["hands_m"], result.time_s, arm.subject.bar_load_kg)
     sticking = result.strength["sticking"]["knot"]
     result.flare = {}
     for side, sign in (("right", -1.0), ("left", 1.0)):
