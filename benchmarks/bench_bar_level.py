@@ -19,6 +19,8 @@ import pathlib
 import sys
 import time
 
+import numpy as np
+
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
 
@@ -46,6 +48,11 @@ def describe(p) -> None:
           f"objective {p.objective!r}, grip {p.grip_width_pct:.3f} %, re-simulation "
           f"{p.max_resimulation_error:.3g}", flush=True)
     bar_tilt(p)
+    mirrored = [abs(p.effort_Nms[j] - p.effort_Nms["left" + j[5:]]) for j in p.effort_Nms
+                if j.startswith("right_")]
+    right, left = (np.array(p.bar["vertical_force_N"][s]) for s in ("right", "left"))
+    print(f"  mirror: effort right - left max {max(mirrored):.3g} N·m·s, vertical forces "
+          f"max {np.abs(right - left).max():.3g} N", flush=True)
 
 
 def main(argv) -> None:

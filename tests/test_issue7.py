@@ -18,6 +18,7 @@ from planner.inputs.exercise import flat_bench
 from planner.model.arm import ArmModel
 from planner.report.quantities import flare_deg
 from planner.inputs.subject import study_subject
+from planner.problems.two_arm import BAR_LEVEL_TOLERANCE_M
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -184,28 +185,37 @@ def test_symmetric_two_arm_plan_splits_the_bar_evenly_and_may_squeeze_it(one_arm
     two = plan(s, replace(settings, model=two_arms))
     assert one.status == two.status == "solved", two.warnings
     assert two.objective <= 2 * one.objective * (1 + 1e-4)
+    # Mirrored up to the bar's level band (0.1 mm), which the plan uses (measured on 100
+    # intervals: efforts 0.109 N·m·s apart on B2, 0.026 on C2, of ~1075 in all).
     for joint in one.joints:
         assert two.effort_Nms[f"right_{joint}"] == pytest.approx(two.effort_Nms[f"left_{joint}"],
-                                                                abs=1e-3)
+                                                                abs=0.25)
     # The grip is an equality constraint, met to IPOPT's constraint tolerance (measured
     # 5.7e-6 % off with the chest start and the adaptive barrier).
     assert two.grip_width_pct == pytest.approx(140.0, abs=1e-4)
-    # Each hand carries half the bar's weight (plus half its acceleration).
+    # Each hand carries half the bar's weight (plus half its acceleration), up to the
+    # moment the pushes along the bar have about its centre when it tilts within its level
+    # band: F_right,z - F_left,z = (dz / w)(push_right + push_left) (measured 0.016 N on B2,
+    # 0.021 N on C2, pushes up to 52 N).
     right, left = (np.array(two.bar["vertical_force_N"][side]) for side in ("right", "left"))
-    assert np.allclose(right, left, atol=1e-6)
-    assert np.mean(right + left) == pytest.approx(20.0 * 9.81, rel=0.05)   # the bar, plus its acceleration
     pushes = two.bar["lateral_force_N"]
+    squeeze = np.abs(np.add(pushes["right"], pushes["left"])).max()
+    tilt = BAR_LEVEL_TOLERANCE_M / min(two.bar["hand_separation_m"])
+    assert np.allclose(right, left, atol=2 * tilt * squeeze + 1e-6)
+    assert np.mean(right + left) == pytest.approx(20.0 * 9.81, rel=0.05)   # the bar, plus its acceleration
     # Equal pushes up to the bar's mass times its lateral acceleration inside the soft
-    # band (and the solver's tolerance): measured up to 0.03 N against pushes of ~25 N.
-    np.testing.assert_allclose(pushes["right"], pushes["left"], atol=0.1)
+    # band (and the solver's tolerance): measured up to 0.03 N against pushes of ~25 N
+    # while the bar was exactly level; the tilting plan's lateral motion is no longer
+    # mirrored exactly (peak squeezes 41.4 / 40.8 N on B2).
+    np.testing.assert_allclose(pushes["right"], pushes["left"], atol=1.0)
     assert max(map(abs, pushes["right"])) > 1.0      # the hands do push along the bar
-    # The bar stays level and square, the hands a fixed distance apart. The bar's
+    # The bar stays level and square (within its band), the hands a fixed distance apart. The bar's
     # rigidity along its axis is an equation on accelerations, so the separation drifts by
     # the collocation's integration error: measured 1.8e-6 m on B2 and 1.2e-5 m on C2
     # over the lift; 0.1 mm still fails any real stretch or slip of the grip.
     hands = {h: np.array(p) for h, p in two.bar["hands_m"].items()}
     gap = hands["left_hand"] - hands["right_hand"]
-    assert np.allclose(gap[:, [0, 2]], 0.0, atol=1e-6) and np.ptp(gap[:, 1]) < 1e-4
+    assert np.abs(gap[:, [0, 2]]).max() <= BAR_LEVEL_TOLERANCE_M + 1e-6 and np.ptp(gap[:, 1]) < 1e-4
 
 
 def test_two_arm_models_refuse_a_bar_without_lateral_drift():
