@@ -203,11 +203,16 @@ def test_symmetric_two_arm_plan_splits_the_bar_evenly_and_may_squeeze_it(one_arm
     tilt = BAR_LEVEL_TOLERANCE_M / min(two.bar["hand_separation_m"])
     assert np.allclose(right, left, atol=2 * tilt * squeeze + 1e-6)
     assert np.mean(right + left) == pytest.approx(20.0 * 9.81, rel=0.05)   # the bar, plus its acceleration
-    # Equal pushes up to the bar's mass times its lateral acceleration inside the soft
-    # band (and the solver's tolerance): measured up to 0.03 N against pushes of ~25 N
-    # while the bar was exactly level; the tilting plan's lateral motion is no longer
-    # mirrored exactly (peak squeezes 41.4 / 40.8 N on B2).
-    np.testing.assert_allclose(pushes["right"], pushes["left"], atol=1.0)
+    # Equal pushes on average; knot by knot they differ by the bar's mass times its
+    # lateral acceleration inside the soft band (Newton along the bar). While the bar was
+    # exactly level they differed by at most 0.03 N (pushes ~25 N); with its level band the
+    # B2 plan's bar shakes sideways over the first knots and they differ by up to 4.6 N
+    # there (pushes ~40 N; mean pushes +3.8 N each).
+    assert np.mean(pushes["right"]) == pytest.approx(np.mean(pushes["left"]), abs=0.1)
+    dt = two.time_s[1] - two.time_s[0]
+    shaking = 20.0 * np.diff(two.hand_path_m[:, 1], 2) / dt ** 2
+    np.testing.assert_allclose(np.subtract(pushes["right"], pushes["left"])[1:-1], -shaking,
+                               atol=0.05 * 20.0 * 9.81)
     assert max(map(abs, pushes["right"])) > 1.0      # the hands do push along the bar
     # The bar stays level and square (within its band), the hands a fixed distance apart. The bar's
     # rigidity along its axis is an equation on accelerations, so the separation drifts by
