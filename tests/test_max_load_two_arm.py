@@ -64,8 +64,10 @@ def test_two_arms_press_at_least_what_one_arm_presses_without_lateral_drift():
     assert two.max_load_kg >= one.max_load_kg * (1 - 0.01)
     assert two.grip_width_pct == pytest.approx(150.0, abs=1e-6)
     shares = two.plan.bar["mean_share_pct"]
-    # Equal halves of the weight plus the bar's acceleration (measured 50.009 % each).
-    assert shares["right"] == pytest.approx(shares["left"], abs=1e-6)
+    # Equal halves of the weight plus the bar's acceleration (measured 50.009 % each with
+    # the bar exactly level; with its 0.1 mm level band 49.9970 / 49.9962 %: the tilt's
+    # moment of the pushes along the bar, planner.problems.two_arm).
+    assert shares["right"] == pytest.approx(shares["left"], abs=0.01)
     assert shares["right"] == pytest.approx(50.0, abs=0.5)
     assert two.limiting_joints, "at the heaviest bar some joint is at its strength"
     assert float(two.plan.subject["bar_load_kg"]) == two.max_load_kg
