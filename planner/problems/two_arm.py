@@ -1,8 +1,8 @@
 """Both arms on one rigid bar (Models B2 and C2).
 
 The bar is a rigid body of the subject's bar load, carried by the two hands. It stays
-horizontal and square (equal hand heights and fore-aft positions at every knot) with a
-fixed hand separation (the grip). How its weight splits between the hands is not fixed:
+horizontal and square (equal hand heights and fore-aft positions at every knot, within
+BAR_LEVEL_TOLERANCE_M) with a fixed hand separation (the grip). How its weight splits between the hands is not fixed:
 each hand's wrench on the arm is a decision at every knot and midpoint, tied to the
 bar's Newton-Euler equations:
 
@@ -21,14 +21,13 @@ grip itself is set at the start, where both arms are at rest). Held only as posi
 the knots, the rigidity left the knot and midpoint accelerations free in a direction the
 collocation barely sees, and the squeeze balanced it: plans with 10 kN squeezes that
 failed re-simulation. The six force components per knot follow from the bar's motion
-through the six equations above: the split is part of the solution, and for a bar loaded at its centre
-the moment balance makes the two vertical forces equal whatever the arms -- a rigid bar
-held at two points cannot shift load to one hand. (Letting the hands twist the bar, with
+through the six equations above: for a bar loaded at its centre the moment balance makes
+the vertical forces equal (up to the level band's tilt times the pushes along the bar). (Letting the hands twist the bar, with
 couples, was tried: even a symmetric lifter then "bends the bar" with equal and opposite
 couples and the plan departs from the one-arm model, so couples are left out.) The
 arm's torques satisfy RNEA(q, v, a) - J^T w = u.
 
-With a symmetric subject each hand carries exactly half the bar; the push along the bar
+With a symmetric subject each hand carries half the bar; the push along the bar
 lets the plan cost less than two one-arm plans (tests/test_issue7.py). The bar's lateral
 drift must be the soft band: with none ('exact') a symmetric plan ran into IPOPT's
 iteration limit (3000), so 'exact' is refused.
@@ -49,6 +48,7 @@ from ..ocp.problem import OptimalControlProblem
 from ..report import quantities
 from ..report.assemble import grip_flags, solution_plan
 from ..report.plan import Plan
+from .bar_inertia import tilt_report
 from .bar_reach import check_bar_reach
 from .grip_friction import friction_terms
 from .checks import check_settings
@@ -81,6 +81,16 @@ SIDES = urdf.generator.SIDES
 # B2 at 140 %) with mirrored joints' efforts 1.5e-3 N·m·s apart; at 1e-8 they agree
 # within 1e-3 and asymmetric B2 still takes 37 iterations (its last step already met it).
 # Measured on a shared 2-core machine: benchmarks/bench_two_arm.py.
+# The bar is level and square within this band (m) of the hands' height and fore-aft
+# difference (ASSUMED, a modelling choice: a tilt of at most atan(0.1 mm / grip), 0.014
+# deg at a 0.41 m grip, 0.007 deg at 0.82 m). Not exactly: near lockout both hands' heights
+# are at their maximum over the joints (straight arms), so the height rows' gradients vanish
+# (at the last knot, where the held pitches and elbows fix the hands, both rows have
+# none): as equalities the equality Jacobian lost rank (loaded.yaml, C2 max-load, 100
+# intervals: singular values 0, 0, then 2.5e-8..3e-6 on knots 70-99's height rows) and
+# IPOPT failed. No equality avoids it (straight-armed hands at equal height form a cone,
+# not a surface); a band's rows get IPOPT's slacks. What a tilt leaves out: bar_inertia.
+BAR_LEVEL_TOLERANCE_M = 1e-4
 IPOPT_TWO_ARM = {"ipopt.nlp_scaling_method": "none", "ipopt.mu_strategy": "adaptive",
                  "ipopt.tol": 1e-8}
 # The initial guess without a warm start: from the lead arm's one-arm plan
@@ -141,7 +151,6 @@ def two_arm_terms(ocp, load=None) -> list:
         mass = p["bar_mass_kg"] if load is None else load
         force = -(W[:3, 0] + W[:3, 1]) - mass * (a_bar - p["gravity"])
         moment = sum(ca.cross(h[:, i] - c, -W[:3, i]) for i in range(2))
-        # About its own axis the point forces have no moment.
         return ca.vertcat(force, moment[0], moment[2], acc[1, 1] - acc[1, 0])
 
     def at_midpoints(ocp, p):
@@ -163,7 +172,7 @@ def two_arm_terms(ocp, load=None) -> list:
                                  [names.index(f"{side}_elbow") for side in SIDES]),
         constraint("bar level and square", lambda ocp, p: {k: gap(k)[[0, 2]]
                                                             for k in range(N + 1)},
-                   lambda ctx: (0.0, 0.0), "m"),
+                   lambda ctx: (-BAR_LEVEL_TOLERANCE_M, BAR_LEVEL_TOLERANCE_M), "m"),
         constraint("bar lateral drift",
                    lambda ocp, p: {k: centre(ocp.q(k))[1] - centre(ocp.q(0))[1]
                                    for k in range(1, N + 1)},
@@ -180,10 +189,10 @@ def two_arm_terms(ocp, load=None) -> list:
 
 class BimanualProblem:
     """The two-arm NLP of one problem shape, built once: `terms(ocp)` its terms (the
-    plan's; max-load's are planner.problems.max_load_two_arm's)."""
+    plan's; max-load's are planner.problems.max_load_two_arm's), `ipopt` its options."""
 
     def __init__(self, dynamics, intervals: int, scheme: str, max_iterations: int,
-                 terms=two_arm_terms):
+                 terms=two_arm_terms, ipopt=IPOPT_TWO_ARM):
         contact = dynamics.contact_torques
         ocp = self.ocp = OptimalControlProblem(
             dynamics, intervals, scheme, "implicit", max_iterations,
@@ -191,7 +200,7 @@ class BimanualProblem:
             wrench_torques=lambda q, w, model: contact(q, _hand_wrenches(w), model))
         for term in terms(ocp):
             ocp.add_term(term)
-        ocp.ipopt_options.update(IPOPT_TWO_ARM)
+        ocp.ipopt_options.update(ipopt)
         ocp.build()
 
 
@@ -343,6 +352,7 @@ def _to_plan(arm, settings, weights, solution, ocp, timings) -> Plan:
         bound_flags=grip_flags(settings, grip_pct, None),
         bar=_bar_report(arm, hands, w, to_world, arm.hand_positions(q, "left_hand")
                         - arm.hand_positions(q, "right_hand")))
+    result.bar["tilt"] = tilt_report(result.bar["hands_m"], result.time_s, arm.subject.bar_load_kg)
     sticking = result.strength["sticking"]["knot"]
     result.flare = {}
     for side, sign in (("right", -1.0), ("left", 1.0)):
