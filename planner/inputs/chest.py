@@ -10,6 +10,9 @@ mass by sex, times an ASSUMED fraction for where the joint centre sits in that d
 from __future__ import annotations
 
 import functools
+import math
+
+import urdf
 
 from ..validation import constant, load_constants
 
@@ -42,3 +45,21 @@ def chest_contact(exercise, inertia: str) -> str:
     """'start', 'above' or 'none' for a plan of this exercise; 'none' in study mode (the
     study's inertia), whose formulation stays unchanged."""
     return "none" if inertia == STUDY_INERTIA else exercise.chest
+
+
+def shoulder_pitch_floor_rad() -> float:
+    """The lowest shoulder pitch (rad) of a plan whose bar starts on the chest: the cited
+    shoulder extension limit (constants.yaml, entry `shoulder_extension_rom`, with its
+    mapping onto the pitch), in place of the study's -22.5 deg, which is its start pose,
+    not an anatomical limit. Study mode never starts on the chest and keeps the study's."""
+    return math.radians(constant("shoulder_extension_rom", "pitch_low_deg", _constants()))
+
+
+def joint_limits(exercise, inertia: str) -> dict | None:
+    """The joint ranges (rad) a plan of this exercise sets over the URDF's: the exercise's
+    own, and when its bar starts on the chest the pitch's floor above."""
+    limits = exercise.limits() if exercise is not None else None
+    if exercise is None or chest_contact(exercise, inertia) != "start":
+        return limits
+    high = limits.get("shoulder_pitch", urdf.generator.RANGE_OF_MOTION_RAD["shoulder_pitch"])[1]
+    return {**limits, "shoulder_pitch": (shoulder_pitch_floor_rad(), high)}

@@ -12,7 +12,7 @@ import numpy as np
 import pinocchio as pin
 
 import urdf
-from ..inputs import strength
+from ..inputs import chest, strength
 from .dynamics import SymbolicDynamics, Topology, build_dynamics, model_parameters, topology_of
 
 
@@ -54,7 +54,7 @@ class ArmModel:
         angle, the gravity the arm feels (in the torso frame). A one-arm model holds half
         the bar load at its hand; two-arm models carry the bar through hand forces
         (planner.problems.two_arm)."""
-        limits = exercise.limits() if exercise is not None else None
+        limits = chest.joint_limits(exercise, inertia)
         arm = urdf.layout(model_name)
         # Half the bar (or one of two dumbbells) per hand.
         hand_load = 0.0 if arm.bimanual else subject.bar_load_kg / 2.0

@@ -6,8 +6,9 @@ Rule, per arm, with the rest of the exercise's start pose (yaw, rotation) kept:
   the two elbow angles that touch the chest the one flexed past the forearm's highest
   point: it puts the bar over the lower chest (a few cm towards the feet of the shoulders),
   the other, extended one puts it on the belly;
-* if the chest is above every hand position at that pitch (short arms, deep chest), the
-  lowest higher pitch at which the hand's highest point touches it, with that elbow.
+* if the chest is above every hand position at that pitch (short arms, deep chest, or a
+  pitch on its floor: planner.problems.poses.start_pose), the lowest higher pitch at
+  which the hand's highest point touches it, with that elbow.
 Both branches meet where the highest point touches the chest, so the pose changes
 continuously with the subject's numbers.
 """
@@ -23,6 +24,7 @@ ELBOW = "elbow"
 PITCH = "shoulder_pitch"
 _SCAN = 73           # elbow angles scanned for the highest hand, then refined
 _REFINE = 40         # golden-section / bisection steps (to ~1e-8 of the range)
+_PITCH_SCAN = 13     # pitches scanned for the lowest one that reaches the chest (~11 deg)
 _GOLDEN = (np.sqrt(5.0) - 1.0) / 2.0
 
 
@@ -65,12 +67,19 @@ def on_chest(arm: ArmModel, q: np.ndarray, pitch: int, elbow: int) -> tuple[floa
     q_high = arm.limits()[1]
     e_top, z_top = _highest(arm, q, elbow)
     if z_top < chest:             # raise the upper arm until the highest point touches
-        p_low, p_high = q[pitch], q_high[pitch]
-        if _highest(arm, _with(q, p=(pitch, p_high)), elbow)[1] < chest:
+        # The first pitch of a grid that reaches the chest brackets the lowest one: the
+        # highest point need not rise all the way to the pitch's upper limit (with the arm
+        # out sideways, yaw 90 deg, the pitch turns the arm about its own axis and the
+        # hand is highest at pitch 0).
+        grid = np.linspace(q[pitch], q_high[pitch], _PITCH_SCAN)
+        reach = next((i for i, p in enumerate(grid[1:], 1)
+                      if _highest(arm, _with(q, p=(pitch, p)), elbow)[1] >= chest), None)
+        if reach is None:
             raise PlanningError(
                 f"the chest (chest_depth_m = {chest:.3f} m above the shoulder joints) is "
                 f"higher than this arm's hand can be at the start: check chest_depth_m "
                 "and the arm lengths")
+        p_low, p_high = grid[reach - 1], grid[reach]
         for _ in range(_REFINE):
             mid = 0.5 * (p_low + p_high)
             if _highest(arm, _with(q, p=(pitch, mid)), elbow)[1] < chest:

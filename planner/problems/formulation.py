@@ -9,7 +9,9 @@ import urdf
 from ..inputs.settings import PlanSettings
 from ..model.arm import ArmModel, side_of
 from ..report import quantities
-from .poses import ELBOW, YAW, end_pose, posed_joints, start_pose, starts_on_chest, yaw_for_grip
+from .chest_start import PITCH
+from .poses import (ELBOW, YAW, end_pose, posed_joints, start_pitch_range, start_pose,
+                    starts_on_chest, yaw_for_grip)
 
 SMOOTHNESS_WEIGHT = 0.1      # lambda_1
 JOINT_SPEED_WEIGHT = 0.1     # lambda_2
@@ -63,22 +65,38 @@ def state_bounds(arm: ArmModel, settings: PlanSettings, start_yaw,
     nq = arm.nq
     # (chain index, value) of each posed joint at the start and at the end.
     start = [(j, value) for j, _, value in posed_joints(arm, settings.exercise.start_pose_rad())]
+    chosen = []        # (chain index, low, high): start joints the plan chooses in a range
     if starts_on_chest(arm, settings.exercise):
-        # Each arm's chest start pitch (the exercise's, or raised to reach the chest); the
-        # elbows are left to the chest term.
-        q_chest = start_pose(arm, settings.exercise, start_yaw or 0.0)
-        start = [(j, q_chest[j]) for j, _ in start
-                 if urdf.unsided(arm.chain_names[j]) != ELBOW]
+        # A set start yaw: each arm's chest start pose of that yaw (poses.start_pose).
+        # Else (a free grip, or a set grip met by a constraint) each arm's start pitch is
+        # the plan's, from the cited extension floor up to the exercise's start pitch.
+        # The elbows are left to the chest term.
+        q_chest = start_pose(arm, settings.exercise, start_yaw) if start_yaw is not None \
+            else None
+        start = [(j, q_chest[j]) for j, _ in start if q_chest is not None
+                 and urdf.unsided(arm.chain_names[j]) != ELBOW]
+        if q_chest is None:
+            chosen = [(j, *start_pitch_range(arm, settings.exercise, j, e))
+                      for j, e in _pitch_elbow_pairs(arm)]
     end = [(j, value) for j, _, value in posed_joints(arm, settings.exercise.end_pose_rad())]
     for knot, pose in ((0, start), (-1, end)):
         for j, value in pose:
             if holds_pose(arm.chain_names[j], knot):
                 x_low[knot, j] = x_high[knot, j] = value
+    for j, low, high in chosen:
+        if holds_pose(arm.chain_names[j], 0):
+            x_low[0, j], x_high[0, j] = low, high
         x_low[knot, nq:] = x_high[knot, nq:] = 0.0          # at rest at both ends
     if start_yaw is not None:
         x_low[0, arm.chain_index(YAW)] = x_high[0, arm.chain_index(YAW)] = start_yaw
     u_high = np.tile(tau_max, (knots, 1))
     return (x_low, x_high), (-u_high, u_high)
+
+
+def _pitch_elbow_pairs(arm: ArmModel) -> list:
+    """(pitch, elbow) chain indices of each arm."""
+    return [(arm.chain_index(name[:-len(ELBOW)] + PITCH), j)
+            for j, name in enumerate(arm.chain_names) if urdf.unsided(name) == ELBOW]
 
 
 def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_rad=None):
@@ -87,12 +105,14 @@ def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_ra
     value being the fixed one, else `yaw_guess_rad` (the study's: 0)."""
     knots = settings.intervals + 1
     exercise = settings.exercise
-    q = np.linspace(start_pose(arm, exercise, start_yaw or 0.0), end_pose(arm, exercise, 0.0),
-                    knots)
+    yaw = start_yaw if start_yaw is not None else (yaw_guess_rad or 0.0)
+    if YAW in arm.chain_names and start_yaw is None and settings.grip_choice != "free" \
+            and yaw_guess_rad is None:     # a set grip met by a constraint
+        yaw = yaw_for_grip(arm, float(settings.grip_choice), exercise)
+    # On the chest the start pose of the guessed yaw (its pitch and elbow depend on it).
+    q = np.linspace(start_pose(arm, exercise, yaw if starts_on_chest(arm, exercise) else
+                               (start_yaw or 0.0)), end_pose(arm, exercise, 0.0), knots)
     if YAW in arm.chain_names:
-        yaw = start_yaw if start_yaw is not None else (yaw_guess_rad or 0.0)
-        if start_yaw is None and settings.grip_choice != "free" and yaw_guess_rad is None:
-            yaw = yaw_for_grip(arm, float(settings.grip_choice), exercise)   # Model C
         q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
     if arm.layout.planar:
         pitch = arm.chain_index("shoulder_pitch")

@@ -23,7 +23,7 @@ from .checks import check_load_holdable, check_settings, check_start_above_floor
 from . import bench_terms
 from .formulation import initial_guess, plan_weights, state_bounds, trajectory_guess
 from .kind import Context
-from .poses import ROTATION, YAW, yaw_for_grip
+from .poses import ROTATION, YAW, starts_on_chest, yaw_for_grip
 
 
 class BenchProblem:
@@ -127,7 +127,11 @@ def resolve_start_yaw(arm: ArmModel, settings: PlanSettings, near_rad=None):
         return float(settings.start_yaw_rad)
     if settings.grip_choice == "free" or ROTATION in arm.chain_names:
         return None     # a decision; Model C meets a set grip by a constraint (yaw and rotation)
-    return yaw_for_grip(arm, float(settings.grip_choice), settings.exercise, near_rad)
+    yaw = yaw_for_grip(arm, float(settings.grip_choice), settings.exercise, near_rad)
+    # On the chest the start pitch is the plan's too (formulation.state_bounds), so the
+    # grip is met by a constraint as Model C's; yaw_for_grip has refused a grip no start
+    # pose of this arm reaches (its widest poses have the lowest pitches).
+    return None if starts_on_chest(arm, settings.exercise) else yaw
 
 
 def to_plan(arm, settings, weights, solution, ocp, timings, start_yaw,

@@ -36,23 +36,31 @@ def starts_on_chest(arm: ArmModel, exercise: Exercise) -> bool:
 
 def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
-    shoulder rotation) at 0. When the bar starts on the chest, each arm's elbow (and, if
-    the hand cannot reach the chest at the exercise's shoulder pitch, its pitch) puts its
-    hand on the chest surface (chest_start.on_chest)."""
+    shoulder rotation) at 0. When the bar starts on the chest, each arm's pitch is the
+    lowest of its range (the cited extension floor, planner.inputs.chest) at which its
+    hand still reaches the chest, with the elbow that puts the hand there
+    (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
+    them go. Raised above the floor, the forearm points straight out of the chest."""
     q = _full_pose(arm, exercise.start_pose_rad(), yaw)
     if starts_on_chest(arm, exercise):
-        # The pitch is first the one the hand needs at yaw 0, which a free-yaw plan holds
-        # whatever yaw it picks (formulation.state_bounds); a set yaw raises it further
-        # only if its hand cannot reach the chest there. Else a fixed grip re-solved at a
-        # free plan's own yaw would start from another pitch (average: -22.5 deg against
-        # the free plan's -21.5 deg) and be another problem.
-        at_zero = _full_pose(arm, exercise.start_pose_rad(), 0.0)
+        low = arm.limits()[0]
         for j, name in enumerate(arm.chain_names):
             if urdf.unsided(name) == ELBOW:
                 pitch = arm.chain_index(name[:-len(ELBOW)] + PITCH)
-                q[pitch] = _on_chest(arm, at_zero, pitch, j)[0] if yaw else q[pitch]
+                q[pitch] = low[pitch]
                 q[pitch], q[j] = _on_chest(arm, q, pitch, j)
     return q
+
+
+def start_pitch_range(arm: ArmModel, exercise: Exercise, pitch: int,
+                      elbow: int) -> tuple[float, float]:
+    """(low, high) rad of a chest start's shoulder pitch when the plan chooses it (a free
+    start yaw, or a grip met by a constraint): from the floor of the arm's range up to the
+    exercise's start pitch (the study's -22.5 deg), or to the pitch the hand needs at yaw
+    0 when that is higher (short arms, a deep chest: chest_start.on_chest); `pitch` and
+    `elbow` are one arm's chain indices."""
+    q = _full_pose(arm, exercise.start_pose_rad(), 0.0)
+    return float(arm.limits()[0][pitch]), _on_chest(arm, q, pitch, elbow)[0]
 
 
 # on_chest's answers per arm (an ArmModel hashes by identity and is immutable): it costs
@@ -97,19 +105,29 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     branch as the plan it continues), else the smallest (the study's rising branch)."""
     low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
     yaws = np.linspace(low, high, YAW_SCAN_POINTS)
-    grips = [grip_at_yaw(arm, y, exercise)[1] for y in yaws]
+    grips = [_grip_or_nan(arm, y, exercise) for y in yaws]
     # The bracket's direction from its own ends: taken from `grips[i] < grip_pct` a grip
     # equal to the end's (100 % at yaw 0) bisected the wrong way, to the other end (106 %).
     roots = [_bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1], grips[i] < grips[i + 1])
              for i in range(len(yaws) - 1)
              if min(grips[i], grips[i + 1]) <= grip_pct <= max(grips[i], grips[i + 1])]
     if not roots:
-        narrowest, widest = min(grips), max(grips)
+        narrowest, widest = np.nanmin(grips), np.nanmax(grips)
         hint = (" (a grip inside shoulder width needs a negative yaw, outside the "
                 "formulation's range)" if grip_pct < narrowest else "")
         raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
                             f"pose: possible {narrowest:.1f}-{widest:.1f} % of biacromial{hint}")
     return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
+
+
+def _grip_or_nan(arm, yaw, exercise) -> float:
+    """The grip (%) of the start pose at this yaw, NaN where no start pose puts the hand on
+    the chest (at the widest yaws with the pitch on its floor the forearm, turned towards
+    the feet, keeps the hand above the chest): no bracket is found across it."""
+    try:
+        return grip_at_yaw(arm, yaw, exercise)[1]
+    except PlanningError:
+        return float("nan")
 
 
 # Grid of the yaw scan: 3 deg steps over the formulation's 0-90 deg; the measured grip

@@ -138,6 +138,11 @@ def _curve(subject, fixed_settings, key, values, warm, warm_at, own_value=None):
         nearest = min(done, key=lambda j: abs(values[j] - values[i]), default=None)
         start = warm if i in own or nearest is None else plans[nearest]
         points[i], plans[i] = _point(subject, fixed_settings[i], key, values[i], start)
+        if points[i]["status"] == "failed" and start is not warm and start is not None:
+            # A neighbour's plan can be a poor start across a change of the start pose (the
+            # chest start's pitch, free since its cited floor: case-shoulder's 100-130 %
+            # points failed from the 140 % plan and solve from the study's guess).
+            points[i], plans[i] = _point(subject, fixed_settings[i], key, values[i], None)
         label, unit = CURVE_LABELS[key]
         log.info("%s curve: %g %s %s, %d of %d (%.1f s)", label, values[i], unit,
                  points[i]["status"], n, len(values), points[i].get("solve_s", 0.0))

@@ -276,3 +276,55 @@ constants:
       the cone a lower bound on what a real grip holds: |F_along| <= 1.72 |F_across|.
       Study mode (the study's inertia) leaves the hands' along-bar force unbounded, as
       the study's formulation has no two-arm model.
+
+  # -------------------------------------------------------------------------------
+  - id: shoulder_extension_rom
+    description: >-
+      How far the shoulder can extend (the upper arm behind the trunk's frontal plane),
+      the anatomical floor of the chest start's shoulder pitch in product mode (the bar
+      on the chest, issue 14 part 7): the study's -22.5 deg start pitch is its own
+      choice, not a limit, and it kept wide grips off the chest.
+    status: cited (normative values as tabulated by Norkin & White); the mapping to plan-lift's pitch is derived; the choice of the AAOS value is ours
+    values:
+      extension_aaos_deg: 60
+      extension_boone_azen_males_deg: 62
+      extension_walker_older_deg: 44
+      extension_macedo_magee_females_deg: 70
+      extension_ama_min_deg: 50
+      pitch_low_deg: -60
+    sources:
+      - key: norkin_white_table_a1
+        citation: "Norkin CC, White DJ. Measurement of Joint Motion: A Guide to Goniometry, 5th ed. F.A. Davis, 2016. Appendix A, Table A.1 'Shoulder, Elbow, Forearm, and Wrist Motion: Mean Values in Degrees' (universal goniometer)"
+        read_in: >-
+          The table as shown by fadavispt.mhmedical.com (downloadCitation, sectionid
+          158980269): row 'Shoulder Complex, Extension': Watanabe et al. (0-2 yr) 78-89,
+          Boone and Azen (1-54 yr, n = 109 males) 62, Green and Wolf -, Walker et al.
+          (65-85 yr, n = 60) 44, Macedo and Magee (18-59 yr, n = 90 females) 70, AAOS 60,
+          AMA >= 50. The same table gives the AAOS rotation limits plan-lift already uses
+          (medial 70, lateral 90; urdf/generator.py RANGE_OF_MOTION_RAD). The book's text
+          on how each was measured was not read here; its summary guide (same site,
+          sectionid 158980282) measures glenohumeral and shoulder-complex extension prone,
+          arm by the side, not abducted.
+        gives: [extension_aaos_deg, extension_boone_azen_males_deg, extension_walker_older_deg, extension_macedo_magee_females_deg, extension_ama_min_deg]
+    derived: >-
+      pitch_low_deg = -extension_aaos_deg. Mapping (urdf/generator.py frames: x along the
+      body to the feet, z out of the chest; R = Ry(-pitch) Rz(-yaw)): the upper arm points
+      along (cos p cos y, -sin y, sin p cos y). At yaw 0 (arm by the side) the pitch is
+      the sagittal flexion angle, so pitch -60 deg is the measured 60 deg of extension,
+      the pose the normative values were measured in. At a yaw y > 0 the same pitch puts
+      the upper arm asin(sin 60 deg x cos y) behind the frontal plane (49 deg at 30 deg
+      yaw, 17 deg at 70, 0 at 90) and turns it about its long axis instead (at 90 deg yaw
+      the pitch is pure long-axis rotation: -60 deg = 60 deg internal rotation, inside the
+      AAOS 70 deg). Model C's own shoulder-rotation joint adds to that rotation; its own
+      bound is the AAOS 70 deg, not combined with this one.
+    assumed: >-
+      ASSUMED: that one bound on the pitch chart stands for the shoulder's extension limit
+      in every abduction. Horizontal abduction (the upper arm behind the frontal plane
+      with the arm abducted) is not bounded separately: at the yaws where it matters (the
+      wide grips, yaw >= 45 deg) this pitch bound keeps it under 38 deg, inside the
+      30-45 deg transverse abduction that exrx.net attributes to ACSM (not read at its
+      source, so not used as a number). The AAOS value (60) is taken over the
+      population means (44-70): it is the commonly used normal value and the same table's
+      source as the rotation limits; a stiffer lifter's range is smaller and is not a
+      subject field yet. Shoulder-complex values include scapular motion, which a lifter
+      lying on the bench partly loses.
