@@ -83,10 +83,10 @@ def state_bounds(arm: ArmModel, settings: PlanSettings, start_yaw,
         for j, value in pose:
             if holds_pose(arm.chain_names[j], knot):
                 x_low[knot, j] = x_high[knot, j] = value
+        x_low[knot, nq:] = x_high[knot, nq:] = 0.0          # at rest at both ends
     for j, low, high in chosen:
         if holds_pose(arm.chain_names[j], 0):
             x_low[0, j], x_high[0, j] = low, high
-        x_low[knot, nq:] = x_high[knot, nq:] = 0.0          # at rest at both ends
     if start_yaw is not None:
         x_low[0, arm.chain_index(YAW)] = x_high[0, arm.chain_index(YAW)] = start_yaw
     u_high = np.tile(tau_max, (knots, 1))
