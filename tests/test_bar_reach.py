@@ -4,7 +4,11 @@ IPOPT's own verdict, measured on examples/asymmetric.yaml (B2, 100 intervals, so
 the problem's guess). Without the chest 100 % and 120 % ended in Infeasible_Problem_Detected
 (the bar 2.1 and 1.4 cm off level at the start); with the bar on the chest the start elbows
 are free and 120 % solves (Solve_Succeeded, objective 5168.64), while the start, the hands on
-the chest and the elbows on their flexed branch, cannot be met from 160 % up."""
+the chest and the elbows on their flexed branch, could not be met from 160 % up. Since the
+shoulder pitch may go down to its cited extension floor (constants.yaml,
+shoulder_extension_rom) the start poses reach wider and the check refuses from 240 % up
+(1.2 cm at 240 %, 2.0 at 250, 2.2 at 260, 2.9 at 270, measured on the check itself; IPOPT's
+verdict at those grips was not re-measured)."""
 import subprocess
 import sys
 from pathlib import Path
@@ -34,7 +38,7 @@ def asymmetric():
     return read_subject(str(REPO / "examples" / "asymmetric.yaml"))
 
 
-@pytest.mark.parametrize("grip, gap_cm", [(160.0, 2.2), (180.0, 4.6)])
+@pytest.mark.parametrize("grip, gap_cm", [(250.0, 2.0), (270.0, 2.9)])
 def test_a_grip_the_other_arm_cannot_meet_is_refused_with_the_gap(asymmetric, grip, gap_cm):
     with pytest.raises(PlanningError, match=f"grip {grip:g} % cannot be held with the bar "
                                             f"level on the chest at the start pose.* "
@@ -52,12 +56,12 @@ def test_grips_that_solve_are_not_refused(asymmetric, grip):
 def test_a_symmetric_lifter_meets_the_bar_at_every_grip_of_the_curve(model):
     """Both arms alike: the mirror image of one arm's pose always meets the level bar, at
     every grip of the curve one arm reaches with the bar on the chest; a wider one is
-    refused as one arm's (the study's subject: up to 164 %)."""
+    refused as one arm's (the study's subject: up to 270.6 % with the pitch's cited floor)."""
     for grip in range(100, 161, 20):
         _context(study_subject(), float(grip), model)
     if model == "B2":
-        with pytest.raises(PlanningError, match="grip 180 % is not reachable by this arm"):
-            _context(study_subject(), 180.0, model)
+        with pytest.raises(PlanningError, match="grip 280 % is not reachable by this arm"):
+            _context(study_subject(), 280.0, model)
 
 
 def test_the_gap_is_the_distance_the_hands_miss_by():
@@ -75,11 +79,11 @@ def test_the_gap_is_the_distance_the_hands_miss_by():
 
 
 def test_the_command_line_refuses_such_a_grip_with_exit_2(tmp_path):
-    run = subprocess.run([sys.executable, "-m", "cli", "examples/asymmetric.yaml", "--grip", "180",
+    run = subprocess.run([sys.executable, "-m", "cli", "examples/asymmetric.yaml", "--grip", "270",
                           "--no-figures", "--out", str(tmp_path / "o")],
                          cwd=REPO, capture_output=True, text=True, timeout=120)
     assert run.returncode == 2, run.stderr
-    assert "grip 180 % cannot be held with the bar level on the chest" in run.stderr
+    assert "grip 270 % cannot be held with the bar level on the chest" in run.stderr
     assert "Traceback" not in run.stderr
 
 
@@ -89,7 +93,7 @@ def test_a_two_arm_grip_curve_reports_such_points_as_not_posable(asymmetric):
     settings = PlanSettings(model="B2", inertia="anatomical", starts=1, refine=False,
                             intervals=40)
     free = plan(asymmetric, settings)
-    curve = grip_curve(asymmetric, settings, free, grid=(140, 160))
+    curve = grip_curve(asymmetric, settings, free, grid=(140, 260))
     solved, refused = curve["points"]
     assert refused["status"] == "not posable" and "2.2 cm" in refused["reason"]
     assert solved["status"] != "not posable"

@@ -86,8 +86,9 @@ def on_chest(arm: ArmModel, q: np.ndarray, pitch: int, elbow: int) -> tuple[floa
                 p_low = mid
             else:
                 p_high = mid
-        q = _with(q, p=(pitch, p_high))
-        e_top = _highest(arm, q, elbow)[0]
+        # The highest point touches the chest: that elbow, not a bisection for the
+        # height's root, which is a double root here (measured: grips off by 1.3e-5 %).
+        return float(p_high), _highest(arm, _with(q, p=(pitch, p_high)), elbow)[0]
     height = lambda e: hand_height(arm, _with(q, e=(elbow, e)), elbow) - chest  # noqa: E731
     a, b = e_top, q_high[elbow]
     if height(b) > 0:

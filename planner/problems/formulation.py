@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 import urdf
-from ..inputs.settings import PlanSettings
+from ..inputs.settings import PlanningError, PlanSettings
 from ..model.arm import ArmModel, side_of
 from ..report import quantities
 from .chest_start import PITCH
@@ -99,6 +99,14 @@ def _pitch_elbow_pairs(arm: ArmModel) -> list:
             for j, name in enumerate(arm.chain_names) if urdf.unsided(name) == ELBOW]
 
 
+def _guess_yaw(arm: ArmModel, grip_pct: float, exercise) -> tuple[float, bool]:
+    """(start yaw, whether its pose is start_pose's lowest) of a set grip's guess."""
+    try:
+        return yaw_for_grip(arm, grip_pct, exercise, lowest=False), False
+    except PlanningError:
+        return yaw_for_grip(arm, grip_pct, exercise), True
+
+
 def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_rad=None):
     """The study's initial guess (formulation, "Transcription and solver"): joints
     linear from start to end; the yaw from its start value to half of it, its start
@@ -106,12 +114,18 @@ def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_ra
     knots = settings.intervals + 1
     exercise = settings.exercise
     yaw = start_yaw if start_yaw is not None else (yaw_guess_rad or 0.0)
+    # A start pitch the plan chooses (on the chest: state_bounds) is guessed on top of its
+    # range, the study's pitch, in the study's guess (the pose of yaw 0, the yaw column set
+    # below), unless no such pose gives a set grip: then the pose of the grip's yaw that
+    # does (its pitch lower, start_pose). The same guesses as before the floor, so plans
+    # that need no lower pitch start where they did.
+    pose_yaw, lowest = start_yaw or 0.0, start_yaw is not None
     if YAW in arm.chain_names and start_yaw is None and settings.grip_choice != "free" \
             and yaw_guess_rad is None:     # a set grip met by a constraint
-        yaw = yaw_for_grip(arm, float(settings.grip_choice), exercise)
-    # On the chest the start pose of the guessed yaw (its pitch and elbow depend on it).
-    q = np.linspace(start_pose(arm, exercise, yaw if starts_on_chest(arm, exercise) else
-                               (start_yaw or 0.0)), end_pose(arm, exercise, 0.0), knots)
+        yaw, lowest = _guess_yaw(arm, float(settings.grip_choice), exercise)
+        pose_yaw = yaw if lowest else 0.0
+    q = np.linspace(start_pose(arm, exercise, pose_yaw, lowest), end_pose(arm, exercise, 0.0),
+                    knots)
     if YAW in arm.chain_names:
         q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
     if arm.layout.planar:

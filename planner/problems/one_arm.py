@@ -23,7 +23,8 @@ from .checks import check_load_holdable, check_settings, check_start_above_floor
 from . import bench_terms
 from .formulation import initial_guess, plan_weights, state_bounds, trajectory_guess
 from .kind import Context
-from .poses import ROTATION, YAW, starts_on_chest, yaw_for_grip
+from .chest_start import PITCH
+from .poses import ROTATION, YAW, start_pitch_range, starts_on_chest, yaw_for_grip
 
 
 class BenchProblem:
@@ -150,6 +151,7 @@ def to_plan(arm, settings, weights, solution, ocp, timings, start_yaw,
         yaw_end_deg=None if yaw is None else math.degrees(q[-1, yaw]),
         grip_width_cm=grip_cm, grip_width_pct=grip_pct,
         bound_flags=_bound_flags(arm, q, start_yaw_free=yaw is not None and start_yaw is None)
+        + _start_pitch_flags(arm, settings, q, start_yaw)
         + grip_flags(settings, grip_pct, start_yaw), torque_of=torque_of)
     if not arm.layout.planar:
         skeleton = arm.skeleton(q)
@@ -157,6 +159,20 @@ def to_plan(arm, settings, weights, solution, ocp, timings, start_yaw,
             quantities.flare_deg(skeleton[:, 1] - skeleton[:, 0]),
             result.strength["sticking"]["knot"])
     return result
+
+
+def _start_pitch_flags(arm, settings, q, start_yaw) -> list:
+    """A chest start's pitch that the plan chose (formulation.state_bounds) on an end of
+    its range: the cited extension floor, or the exercise's (the study's) start pitch."""
+    if start_yaw is not None or not starts_on_chest(arm, settings.exercise):
+        return []
+    pitch, elbow = arm.chain_index(PITCH), arm.chain_index("elbow")
+    low, high = start_pitch_range(arm, settings.exercise, pitch, elbow)
+    for end, what in ((low, "the shoulder's cited extension floor"),
+                      (high, "the exercise's start pitch, the top of its range")):
+        if abs(q[0, pitch] - end) < 1e-4:
+            return [f"start pitch on its bound ({math.degrees(end):.1f} deg, {what})"]
+    return []
 
 
 def _bound_flags(arm, q, start_yaw_free: bool) -> list:

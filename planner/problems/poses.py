@@ -34,20 +34,22 @@ def starts_on_chest(arm: ArmModel, exercise: Exercise) -> bool:
     return chest_contact(exercise, arm.inertia) == "start"
 
 
-def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
+def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
+               lowest: bool = True) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
     shoulder rotation) at 0. When the bar starts on the chest, each arm's pitch is the
     lowest of its range (the cited extension floor, planner.inputs.chest) at which its
     hand still reaches the chest, with the elbow that puts the hand there
     (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
-    them go. Raised above the floor, the forearm points straight out of the chest."""
+    them go. Raised above the floor, the forearm points straight out of the chest.
+    `lowest=False`: from the top of the plan's start-pitch range instead (start_pitch_range:
+    the exercise's pitch, the study's rule), the initial guesses of plans that choose it."""
     q = _full_pose(arm, exercise.start_pose_rad(), yaw)
     if starts_on_chest(arm, exercise):
-        low = arm.limits()[0]
         for j, name in enumerate(arm.chain_names):
             if urdf.unsided(name) == ELBOW:
                 pitch = arm.chain_index(name[:-len(ELBOW)] + PITCH)
-                q[pitch] = low[pitch]
+                q[pitch] = start_pitch_range(arm, exercise, pitch, j)[0 if lowest else 1]
                 q[pitch], q[j] = _on_chest(arm, q, pitch, j)
     return q
 
@@ -89,14 +91,16 @@ def _full_pose(arm: ArmModel, pose: dict, yaw: float) -> np.ndarray:
     return q
 
 
-def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None) -> tuple[float, float]:
-    """(cm, %) grip of the start pose with this yaw, from Pinocchio's kinematics."""
-    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw))[0, 1]
+def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None,
+                lowest: bool = True) -> tuple[float, float]:
+    """(cm, %) grip of the start pose with this yaw (start_pose's `lowest`), from
+    Pinocchio's kinematics."""
+    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw, lowest))[0, 1]
     return quantities.grip_width(lateral, arm.subject.biacromial_m)
 
 
 def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = None,
-                 near_rad: float | None = None) -> float:
+                 near_rad: float | None = None, lowest: bool = True) -> float:
     """Start yaw that puts the hands at `grip_pct` of biacromial width. With the bar on the
     chest the grip is not monotonic in the yaw (the elbow bends to reach the chest: average
     peaks at 165 % near 70 deg and falls to 161.8 % at 90 deg), so a grip can have two
@@ -105,10 +109,11 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     branch as the plan it continues), else the smallest (the study's rising branch)."""
     low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
     yaws = np.linspace(low, high, YAW_SCAN_POINTS)
-    grips = [_grip_or_nan(arm, y, exercise) for y in yaws]
+    grips = [_grip_or_nan(arm, y, exercise, lowest) for y in yaws]
     # The bracket's direction from its own ends: taken from `grips[i] < grip_pct` a grip
     # equal to the end's (100 % at yaw 0) bisected the wrong way, to the other end (106 %).
-    roots = [_bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1], grips[i] < grips[i + 1])
+    roots = [_bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1], grips[i] < grips[i + 1],
+                     lowest)
              for i in range(len(yaws) - 1)
              if min(grips[i], grips[i + 1]) <= grip_pct <= max(grips[i], grips[i + 1])]
     if not roots:
@@ -120,12 +125,12 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
 
 
-def _grip_or_nan(arm, yaw, exercise) -> float:
+def _grip_or_nan(arm, yaw, exercise, lowest) -> float:
     """The grip (%) of the start pose at this yaw, NaN where no start pose puts the hand on
     the chest (at the widest yaws with the pitch on its floor the forearm, turned towards
     the feet, keeps the hand above the chest): no bracket is found across it."""
     try:
-        return grip_at_yaw(arm, yaw, exercise)[1]
+        return grip_at_yaw(arm, yaw, exercise, lowest)[1]
     except PlanningError:
         return float("nan")
 
@@ -135,11 +140,11 @@ def _grip_or_nan(arm, yaw, exercise) -> float:
 YAW_SCAN_POINTS = 31
 
 
-def _bisect(arm, grip_pct, exercise, low, high, rising) -> float:
+def _bisect(arm, grip_pct, exercise, low, high, rising, lowest=True) -> float:
     """The yaw in [low, high] with this grip, the grip rising (or falling) over it."""
     for _ in range(60):
         mid = 0.5 * (low + high)
-        below = grip_at_yaw(arm, mid, exercise)[1] < grip_pct
+        below = grip_at_yaw(arm, mid, exercise, lowest)[1] < grip_pct
         low, high = (mid, high) if below == rising else (low, mid)
     return 0.5 * (low + high)
 
