@@ -153,11 +153,14 @@ def test_a_grip_at_the_yaw_bound_gets_the_bound():
     """A free plan that stopped on the 90 deg yaw bound has a grip a few 1e-8 % beyond the
     bound's (IPOPT's bound tolerance). Its curve point, which asks for the yaw nearest the
     plan's, must get the bound, not the rising branch's yaw with the same grip: the
-    40 kg case-shoulder point once re-solved there to 3894.3 against its plan's 3653.2."""
-    from planner.inputs.subject import study_subject
+    40 kg case-shoulder point once re-solved there to 3894.3 against its plan's 3653.2.
+    case-shoulder: with the pitch's cited floor its grip peaks before the bound (222.2 % at
+    87 deg, 202.1 % at 90, the rising branch's yaw 78.0 deg); the study's subject's grip
+    now rises all the way to 90 deg and has no other branch."""
     from planner.problems.poses import grip_at_yaw, yaw_for_grip
     settings = PlanSettings(model="B")
-    arm = ArmModel.build(study_subject(), "B", settings.inertia, settings.exercise)
+    arm = ArmModel.build(read_subject(EXAMPLES / "case-shoulder.yaml"), "B", settings.inertia,
+                         settings.exercise)
     bound = math.pi / 2
     at_bound = grip_at_yaw(arm, bound, settings.exercise)[1]
     beyond = grip_at_yaw(arm, bound + math.radians(3e-7), settings.exercise)[1]
