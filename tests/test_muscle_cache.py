@@ -72,6 +72,9 @@ def test_the_key_follows_what_shapes_the_nlp(arm):
     assert key(arm, few) != key(arm, few, intervals=50)
     assert key(arm, few) != key(arm, few, load_terms=("elbow_load",))
     assert key(arm, few) != key(arm, few_muscles(arm, FEW[:2]))
+    # The still start (max-load's lift, planner.problems.still_ends) is another NLP.
+    assert key(arm, few) != muscle_nlp_key(arm.dynamics, actuation(few, arm.nq), 100,
+                                           "hermite-simpson", 3000, ("shoulder_load",), True)
     # Another subject of the same shape shares it: its numbers are parameters.
     other = ArmModel.build(dataclasses.replace(loaded_subject(), upper_arm_m=0.29,
                                                body_mass_kg=90.0), "C", "anatomical")
@@ -111,7 +114,7 @@ def test_cache_warm_compiles_the_nlp_a_muscle_plan_uses(tmp_path, monkeypatch, c
     class NotBuilt(Exception):
         pass
 
-    def record(key, ocp, level):           # the key the plan asks for; no build (~30 s)
+    def record(key, ocp, level, **options):   # the key the plan asks for; no build (~30 s)
         keys.append(key)
         raise NotBuilt
     monkeypatch.setattr(solver_cache, "load_or_build", record)
