@@ -343,7 +343,8 @@ class OptimalControlProblem(GlobalDecisions):
                            constraint_report(self._constraints, np.array(result["g"]).ravel(), lbg, ubg),
                            stats["return_status"], bool(stats["success"]),
                            int(stats["iter_count"]), solve_s, time_split(stats, solve_s),
-                           self.knot_rows(w)[:, self.nx + self.nu:].copy(), self.decision_values(w))
+                           self.knot_rows(w)[:, self.nx + self.nu:].copy(), self.decision_values(w),
+                           self.knot_rows(np.array(result["lam_x"]).ravel())[:, :self.nx].copy())
 
     def wrench_values(self, solution: OcpSolution, midpoint: bool = False) -> np.ndarray:
         """(N+1, nw) contact-wrench variables of a solution at knots (or midpoints)."""

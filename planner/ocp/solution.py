@@ -46,6 +46,9 @@ class OcpSolution:
     time_split_s: dict = field(default_factory=dict)   # where IPOPT's time went
     extra: np.ndarray = None   # (N+1, n_extra): accelerations and wrenches (implicit form)
     decisions: dict = field(default_factory=dict)   # name -> values of global decisions
+    # (N+1, nx) IPOPT's multipliers of the state bounds (CasADi's lam_x: > 0 pushes on an
+    # upper bound, < 0 on a lower one), e.g. whether a held start value is an optimum.
+    state_multipliers: np.ndarray = None
 
 
 def time_split(stats: dict, solve_s: float) -> dict:

@@ -77,7 +77,7 @@ def state_bounds(arm: ArmModel, settings: PlanSettings, start_yaw,
                  and urdf.unsided(arm.chain_names[j]) != ELBOW]
         if q_chest is None:
             chosen = [(j, *start_pitch_range(arm, settings.exercise, j, e))
-                      for j, e in _pitch_elbow_pairs(arm)]
+                      for j, e in pitch_elbow_pairs(arm)]
     end = [(j, value) for j, _, value in posed_joints(arm, settings.exercise.end_pose_rad())]
     for knot, pose in ((0, start), (-1, end)):
         for j, value in pose:
@@ -93,7 +93,7 @@ def state_bounds(arm: ArmModel, settings: PlanSettings, start_yaw,
     return (x_low, x_high), (-u_high, u_high)
 
 
-def _pitch_elbow_pairs(arm: ArmModel) -> list:
+def pitch_elbow_pairs(arm: ArmModel) -> list:
     """(pitch, elbow) chain indices of each arm."""
     return [(arm.chain_index(name[:-len(ELBOW)] + PITCH), j)
             for j, name in enumerate(arm.chain_names) if urdf.unsided(name) == ELBOW]

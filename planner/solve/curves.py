@@ -138,10 +138,14 @@ def _curve(subject, fixed_settings, key, values, warm, warm_at, own_value=None):
         nearest = min(done, key=lambda j: abs(values[j] - values[i]), default=None)
         start = warm if i in own or nearest is None else plans[nearest]
         points[i], plans[i] = _point(subject, fixed_settings[i], key, values[i], start)
-        if points[i]["status"] == "failed" and start is not warm and start is not None:
-            # A neighbour's plan can be a poor start across a change of the start pose (the
-            # chest start's pitch, free since its cited floor: case-shoulder's 100-130 %
-            # points failed from the 140 % plan and solve from the study's guess).
+        if points[i]["status"] == "failed" and start is not None:
+            # A plan (a neighbour's, or the free plan) can be a poor start across a change
+            # of the start pose (the chest start's pitch, free since its cited floor).
+            # Measured on case-shoulder: from the free plan (134.7 %, yaw 83.8 deg, pitch on
+            # the top of its range) the 130 % point ended Infeasible_Problem_Detected on the
+            # 90 deg yaw bound, the start grip 0.93 cm off: near that yaw a narrower grip
+            # needs a higher pitch than the top; from the study's guess it solves on the
+            # rising branch (yaw 44.1 deg, objective 124.11, as before the floor).
             points[i], plans[i] = _point(subject, fixed_settings[i], key, values[i], None)
         label, unit = CURVE_LABELS[key]
         log.info("%s curve: %g %s %s, %d of %d (%.1f s)", label, values[i], unit,

@@ -11,6 +11,8 @@ from dataclasses import replace
 import urdf
 from ..inputs.settings import PlanSettings, PlanningError
 from ..model.arm import ArmModel
+from ..inputs.chest import chest_contact
+from ..problems.held_pitch import HeldStartPitch
 from ..problems.kind import solve_once
 from ..problems.one_arm import ONE_ARM
 from ..problems.poses import start_yaw_guesses
@@ -36,13 +38,23 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
     yaw of the one start to try."""
     solve_one = solver_for(settings, kind)
     guesses = _yaw_guesses(settings, yaw_guess_rad)
-    plans = solve_starts(subject, settings, kind, [
-        functools.partial(solve_one, subject, settings, warm_start if i == 0 else None, g)
-        for i, g in enumerate(guesses)])
+    calls = [functools.partial(solve_one, subject, settings, warm_start if i == 0 else None, g)
+             for i, g in enumerate(guesses)]
+    if len(guesses) > 1 and holds_a_chosen_start_pitch(settings):
+        # One more start, the study's guess with the start pitch held on the top of its
+        # range: the old optima that the free pitch's starts miss (planner.problems.
+        # held_pitch, measured on average).
+        guesses.append(None)
+        calls.append(functools.partial(solve_once, HeldStartPitch(kind_for(settings, kind)),
+                                       subject, settings, None, None))
+    plans = solve_starts(subject, settings, kind, calls)
     for i, p in enumerate(plans if len(plans) > 1 else ()):
         log.info("start %d/%d: %s, objective %.4f (%.1f s)", i + 1, len(plans), p.status,
                  p.objective, p.solver["solve_s"])
-    solved = [p for p in plans if p.status == "solved"]
+    # A held start's plan is an optimum of the plan's problem only if the held pitch's
+    # multiplier says so (held_pitch); else it is not a candidate.
+    solved = [p for p in plans if p.status == "solved"
+              and p.solver.get("start_pitch_held", {}).get("optimum_of_free_pitch", True)]
     best = min(solved, key=lambda p: p.objective) if solved else plans[0]
     # Muscle plans are refined too since the NLP is mapped (build 18-29 s for 100-140
     # intervals, measured 2026-12-19): loaded-shoulder-pain fails re-simulation on 100
@@ -54,7 +66,9 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
         best.solver["starts"] = [
             {"yaw_guess_deg": math.degrees(g or 0.0), "status": p.status,
              "objective": p.objective, "iterations": p.solver["iterations"],
-             "solve_s": p.solver["solve_s"], "grip_width_pct": p.grip_width_pct}
+             "solve_s": p.solver["solve_s"], "grip_width_pct": p.grip_width_pct,
+             **({"start_pitch_held": p.solver["start_pitch_held"]}
+                if "start_pitch_held" in p.solver else {})}
             for g, p in zip(guesses, plans)]
         best.solver["all_starts_solve_s"] = sum(p.solver["solve_s"] for p in plans)
         spread = [p.objective for p in solved]
@@ -116,6 +130,16 @@ def _yaw_guesses(settings: PlanSettings, yaw_guess_rad=None) -> list:
     if yaw_guess_rad is not None or settings.starts <= 1 or not has_free_start_yaw(settings):
         return [yaw_guess_rad]
     return [None] + start_yaw_guesses(settings.starts - 1, settings.exercise)
+
+
+def holds_a_chosen_start_pitch(settings: PlanSettings) -> bool:
+    """Whether a multi-start adds the start with the chest start pitch held on its top: a
+    torque plan whose bar starts on the chest with a free grip (then the plan chooses the
+    start pitch: planner.problems.formulation.state_bounds). Not muscle plans: each of
+    their starts takes minutes and gigabytes, and no muscle plan was measured to miss an
+    optimum so."""
+    return (settings.actuation == "torque" and has_free_start_yaw(settings)
+            and chest_contact(settings.exercise, settings.inertia) == "start")
 
 
 def has_free_start_yaw(settings: PlanSettings) -> bool:

@@ -1,0 +1,63 @@
+"""A start whose chest start pitch is held on the top of its range: the exercise's (the
+study's) start pitch, the pose every plan had before the pitch's cited floor.
+
+Why: with the pitch free (formulation.state_bounds) the problem keeps the old optimum,
+but IPOPT does not find it. Measured on examples/average.yaml (Model B, free grip): the
+old plan (start pitch -21.5 deg on the top, elbow 135.7 deg, yaw 54.4 deg, objective
+45.2585) is a local optimum of the free-pitch problem too (re-solved from itself with a
+warm-start IPOPT, mu_init 1e-6, it stays: 45.2585), yet every cold start, and that plan
+itself as the guess with the default barrier start (mu_init 0.1, bound_push 1e-2: the
+first step is 101 long), ends in another one: pitch -25.9 deg, elbow 110.5, yaw 39.9,
+45.5112. The start pose has two elbow branches (flexed, and near the forearm's highest
+point) and the barrier's first steps jump between them.
+
+Held, the pitch is the old problem's, so this start finds the old optima; its plan is a
+plan of the free problem (the top is inside its range) and counts as one of its optima
+only if it is one: the held pitch's bound multiplier says the objective would fall by
+raising the pitch (which the range forbids), not by lowering it."""
+from __future__ import annotations
+
+import math
+
+from .formulation import pitch_elbow_pairs
+from .poses import starts_on_chest
+
+
+class HeldStartPitch:
+    """A problem kind (planner.problems.kind.ProblemKind) that is `kind` with each arm's
+    chosen chest start pitch held on the top of its range."""
+
+    def __init__(self, kind):
+        self.kind = kind
+        self.name = f"{kind.name}, start pitch held on its top"
+
+    def __getattr__(self, name):           # problem, context, guess, decisions: the kind's
+        if name == "kind":                 # not set yet (a copy being made): no recursion
+            raise AttributeError(name)
+        return getattr(self.kind, name)
+
+    def bounds(self, ctx) -> tuple:
+        (x_low, x_high), u_bounds = self.kind.bounds(ctx)
+        for j in chosen_pitches(ctx.arm, ctx.settings, x_low, x_high):
+            x_low[0, j] = x_high[0, j]
+        return (x_low, x_high), u_bounds
+
+    def report(self, ctx, solution, ocp, timings: dict):
+        plan = self.kind.report(ctx, solution, ocp, timings)
+        (x_low, x_high), _ = self.kind.bounds(ctx)
+        held = chosen_pitches(ctx.arm, ctx.settings, x_low, x_high)
+        multipliers = [float(solution.state_multipliers[0, j]) for j in held]
+        plan.solver["start_pitch_held"] = {
+            "pitch_deg": [math.degrees(x_high[0, j]) for j in held],
+            "bound_multipliers": multipliers,
+            # A multiplier within IPOPT's tolerance of 0 is a bound that does not bind.
+            "optimum_of_free_pitch": all(m >= -ocp.ipopt_options["ipopt.tol"]
+                                         for m in multipliers)}
+        return plan
+
+
+def chosen_pitches(arm, settings, x_low, x_high) -> list:
+    """Chain indices of the start pitches the plan chooses in a range (state bounds)."""
+    if not starts_on_chest(arm, settings.exercise):
+        return []
+    return [j for j, _ in pitch_elbow_pairs(arm) if x_low[0, j] < x_high[0, j]]
