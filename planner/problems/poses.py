@@ -60,7 +60,16 @@ def start_pitch_range(arm: ArmModel, exercise: Exercise, pitch: int,
     start yaw, or a grip met by a constraint): from the floor of the arm's range up to the
     exercise's start pitch (the study's -22.5 deg), or to the pitch the hand needs at yaw
     0 when that is higher (short arms, a deep chest: chest_start.on_chest); `pitch` and
-    `elbow` are one arm's chain indices."""
+    `elbow` are one arm's chain indices.
+
+    The top is kept, though it binds (case-shoulder's free plan sits on it, the multiplier
+    asking for a higher pitch): ASSUMED, the study's start pose, not a cited limit. Measured
+    without it (the top at the joint's 90 deg) the chest contact alone does hold the pose
+    inside (case-shoulder: pitch -5.8 deg, yaw 79.6, 131.3 %, objective 102.84 against
+    104.52), but the higher pitch moves the bar towards the head (the hand 2.7 cm towards
+    the feet of the shoulder joints, not 6.4), and the chest is modelled as a plane at
+    chest_depth_m whatever the bar's place along the body: no cited number says where on
+    the chest the bar may touch, so the study's pose bounds it from above."""
     q = _full_pose(arm, exercise.start_pose_rad(), 0.0)
     return float(arm.limits()[0][pitch]), _on_chest(arm, q, pitch, elbow)[0]
 

@@ -40,13 +40,15 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
     guesses = _yaw_guesses(settings, yaw_guess_rad)
     calls = [functools.partial(solve_one, subject, settings, warm_start if i == 0 else None, g)
              for i, g in enumerate(guesses)]
-    if len(guesses) > 1 and holds_a_chosen_start_pitch(settings):
-        # One more start, the study's guess with the start pitch held on the top of its
-        # range: the old optima that the free pitch's starts miss (planner.problems.
-        # held_pitch, measured on average).
-        guesses.append(None)
+    if (len(guesses) > 1 or warm_start is not None) and holds_a_chosen_start_pitch(settings):
+        # One more start with the start pitch held on the top of its range, from the
+        # study's guess or the warm start: the old optima that the free pitch's starts miss
+        # (planner.problems.held_pitch), and a warm start whose pitch is on that top, which
+        # IPOPT's barrier start leaves (average's curve point at the free plan's own grip,
+        # 161.58 %, from the free plan itself: 45.6176, not its 45.2585).
+        guesses.append(yaw_guess_rad if warm_start is not None else None)
         calls.append(functools.partial(solve_once, HeldStartPitch(kind_for(settings, kind)),
-                                       subject, settings, None, None))
+                                       subject, settings, warm_start, guesses[-1]))
     plans = solve_starts(subject, settings, kind, calls)
     for i, p in enumerate(plans if len(plans) > 1 else ()):
         log.info("start %d/%d: %s, objective %.4f (%.1f s)", i + 1, len(plans), p.status,
@@ -133,12 +135,12 @@ def _yaw_guesses(settings: PlanSettings, yaw_guess_rad=None) -> list:
 
 
 def holds_a_chosen_start_pitch(settings: PlanSettings) -> bool:
-    """Whether a multi-start adds the start with the chest start pitch held on its top: a
-    torque plan whose bar starts on the chest with a free grip (then the plan chooses the
-    start pitch: planner.problems.formulation.state_bounds). Not muscle plans: each of
-    their starts takes minutes and gigabytes, and no muscle plan was measured to miss an
-    optimum so."""
-    return (settings.actuation == "torque" and has_free_start_yaw(settings)
+    """Whether a multi-start or a warm start adds the start with the chest start pitch
+    held on its top: a torque plan whose bar starts on the chest without a set start yaw
+    (then the plan chooses the start pitch: planner.problems.formulation.state_bounds).
+    Not muscle plans: each of their starts takes minutes and gigabytes, and no muscle plan
+    was measured to miss an optimum so."""
+    return (settings.actuation == "torque" and settings.start_yaw_rad is None
             and chest_contact(settings.exercise, settings.inertia) == "start")
 
 
