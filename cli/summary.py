@@ -33,8 +33,10 @@ def summary(plan, out_dir, n_figures: int) -> str:
                  f"solve {solver['solve_s']:.2f} s (model {solver['model_build_s']:.2f} s, "
                  f"NLP build {solver['nlp_build_s']:.2f} s)")
     if "starts" in solver:
-        lines.append(f"  starts          best of {len(solver['starts'])} initial guesses; all "
-                     f"starts took {solver['all_starts_solve_s']:.2f} s")
+        held = sum("start_pitch_held" in s for s in solver["starts"])
+        lines.append(f"  starts          best of {len(solver['starts'])} initial guesses"
+                     + (f" ({held} with the start pitch held on its top)" if held else "")
+                     + f"; all starts took {solver['all_starts_solve_s']:.2f} s")
     if "refinement" in solver:
         lines.append("  refined mesh    " + refinement_line(solver["refinement"]))
     lines.append(f"  collocation     max error {plan.max_collocation_error:.1e}")
