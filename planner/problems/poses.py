@@ -34,25 +34,44 @@ def starts_on_chest(arm: ArmModel, exercise: Exercise) -> bool:
     return chest_contact(exercise, arm.inertia) == "start"
 
 
-def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
+def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
+               lowest: bool = True) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
-    shoulder rotation) at 0. When the bar starts on the chest, each arm's elbow (and, if
-    the hand cannot reach the chest at the exercise's shoulder pitch, its pitch) puts its
-    hand on the chest surface (chest_start.on_chest)."""
+    shoulder rotation) at 0. When the bar starts on the chest, each arm's pitch is the
+    lowest of its range (the cited extension floor, planner.inputs.chest) at which its
+    hand still reaches the chest, with the elbow that puts the hand there
+    (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
+    them go. Raised above the floor, the forearm points straight out of the chest.
+    `lowest=False`: from the top of the plan's start-pitch range instead (start_pitch_range:
+    the exercise's pitch, the study's rule), the initial guesses of plans that choose it."""
     q = _full_pose(arm, exercise.start_pose_rad(), yaw)
     if starts_on_chest(arm, exercise):
-        # The pitch is first the one the hand needs at yaw 0, which a free-yaw plan holds
-        # whatever yaw it picks (formulation.state_bounds); a set yaw raises it further
-        # only if its hand cannot reach the chest there. Else a fixed grip re-solved at a
-        # free plan's own yaw would start from another pitch (average: -22.5 deg against
-        # the free plan's -21.5 deg) and be another problem.
-        at_zero = _full_pose(arm, exercise.start_pose_rad(), 0.0)
         for j, name in enumerate(arm.chain_names):
             if urdf.unsided(name) == ELBOW:
                 pitch = arm.chain_index(name[:-len(ELBOW)] + PITCH)
-                q[pitch] = _on_chest(arm, at_zero, pitch, j)[0] if yaw else q[pitch]
+                q[pitch] = start_pitch_range(arm, exercise, pitch, j)[0 if lowest else 1]
                 q[pitch], q[j] = _on_chest(arm, q, pitch, j)
     return q
+
+
+def start_pitch_range(arm: ArmModel, exercise: Exercise, pitch: int,
+                      elbow: int) -> tuple[float, float]:
+    """(low, high) rad of a chest start's shoulder pitch when the plan chooses it (a free
+    start yaw, or a grip met by a constraint): from the floor of the arm's range up to the
+    exercise's start pitch (the study's -22.5 deg), or to the pitch the hand needs at yaw
+    0 when that is higher (short arms, a deep chest: chest_start.on_chest); `pitch` and
+    `elbow` are one arm's chain indices.
+
+    The top is kept, though it binds (case-shoulder's free plan sits on it, the multiplier
+    asking for a higher pitch): ASSUMED, the study's start pose, not a cited limit. Measured
+    without it (the top at the joint's 90 deg) the chest contact alone does hold the pose
+    inside (case-shoulder: pitch -5.8 deg, yaw 79.6, 131.3 %, objective 102.84 against
+    104.52), but the higher pitch moves the bar towards the head (the hand 2.7 cm towards
+    the feet of the shoulder joints, not 6.4), and the chest is modelled as a plane at
+    chest_depth_m whatever the bar's place along the body: no cited number says where on
+    the chest the bar may touch, so the study's pose bounds it from above."""
+    q = _full_pose(arm, exercise.start_pose_rad(), 0.0)
+    return float(arm.limits()[0][pitch]), _on_chest(arm, q, pitch, elbow)[0]
 
 
 # on_chest's answers per arm (an ArmModel hashes by identity and is immutable): it costs
@@ -81,14 +100,16 @@ def _full_pose(arm: ArmModel, pose: dict, yaw: float) -> np.ndarray:
     return q
 
 
-def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None) -> tuple[float, float]:
-    """(cm, %) grip of the start pose with this yaw, from Pinocchio's kinematics."""
-    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw))[0, 1]
+def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None,
+                lowest: bool = True) -> tuple[float, float]:
+    """(cm, %) grip of the start pose with this yaw (start_pose's `lowest`), from
+    Pinocchio's kinematics."""
+    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw, lowest))[0, 1]
     return quantities.grip_width(lateral, arm.subject.biacromial_m)
 
 
 def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = None,
-                 near_rad: float | None = None) -> float:
+                 near_rad: float | None = None, lowest: bool = True) -> float:
     """Start yaw that puts the hands at `grip_pct` of biacromial width. With the bar on the
     chest the grip is not monotonic in the yaw (the elbow bends to reach the chest: average
     peaks at 165 % near 70 deg and falls to 161.8 % at 90 deg), so a grip can have two
@@ -97,10 +118,11 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     branch as the plan it continues), else the smallest (the study's rising branch)."""
     low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
     yaws = np.linspace(low, high, YAW_SCAN_POINTS)
-    grips = [grip_at_yaw(arm, y, exercise)[1] for y in yaws]
+    grips = [_grip_or_nan(arm, y, exercise, lowest) for y in yaws]
     # The bracket's direction from its own ends: taken from `grips[i] < grip_pct` a grip
     # equal to the end's (100 % at yaw 0) bisected the wrong way, to the other end (106 %).
-    roots = [_bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1], grips[i] < grips[i + 1])
+    roots = [_bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1], grips[i] < grips[i + 1],
+                     lowest)
              for i in range(len(yaws) - 1)
              if min(grips[i], grips[i + 1]) <= grip_pct <= max(grips[i], grips[i + 1])]
     # A scan end that has the grip within the solver's tolerance is a root too: a free plan
@@ -111,12 +133,22 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
               if abs(g - grip_pct) <= GRIP_AT_BOUND_TOL_PCT
               and all(abs(y - r) > 1e-9 for r in roots)]
     if not roots:
-        narrowest, widest = min(grips), max(grips)
+        narrowest, widest = np.nanmin(grips), np.nanmax(grips)
         hint = (" (a grip inside shoulder width needs a negative yaw, outside the "
                 "formulation's range)" if grip_pct < narrowest else "")
         raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
                             f"pose: possible {narrowest:.1f}-{widest:.1f} % of biacromial{hint}")
     return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
+
+
+def _grip_or_nan(arm, yaw, exercise, lowest) -> float:
+    """The grip (%) of the start pose at this yaw, NaN where no start pose puts the hand on
+    the chest (at the widest yaws with the pitch on its floor the forearm, turned towards
+    the feet, keeps the hand above the chest): no bracket is found across it."""
+    try:
+        return grip_at_yaw(arm, yaw, exercise, lowest)[1]
+    except PlanningError:
+        return float("nan")
 
 
 # Grid of the yaw scan: 3 deg steps over the formulation's 0-90 deg; the measured grip
@@ -127,11 +159,11 @@ YAW_SCAN_POINTS = 31
 GRIP_AT_BOUND_TOL_PCT = 1e-4
 
 
-def _bisect(arm, grip_pct, exercise, low, high, rising) -> float:
+def _bisect(arm, grip_pct, exercise, low, high, rising, lowest=True) -> float:
     """The yaw in [low, high] with this grip, the grip rising (or falling) over it."""
     for _ in range(60):
         mid = 0.5 * (low + high)
-        below = grip_at_yaw(arm, mid, exercise)[1] < grip_pct
+        below = grip_at_yaw(arm, mid, exercise, lowest)[1] < grip_pct
         low, high = (mid, high) if below == rising else (low, mid)
     return 0.5 * (low + high)
 
