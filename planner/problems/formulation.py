@@ -10,8 +10,8 @@ from ..inputs.settings import PlanningError, PlanSettings
 from ..model.arm import ArmModel, side_of
 from ..report import quantities
 from .chest_start import PITCH
-from .poses import (ELBOW, YAW, end_pose, posed_joints, start_pitch_range, start_pose,
-                    starts_on_chest, yaw_for_grip)
+from .poses import (ELBOW, YAW, end_pose, posed_joints, start_for_grip, start_pitch_range,
+                    start_pose, starts_on_chest, yaw_for_grip)
 
 SMOOTHNESS_WEIGHT = 0.1      # lambda_1
 JOINT_SPEED_WEIGHT = 0.1     # lambda_2
@@ -99,12 +99,15 @@ def _pitch_elbow_pairs(arm: ArmModel) -> list:
             for j, name in enumerate(arm.chain_names) if urdf.unsided(name) == ELBOW]
 
 
-def _guess_yaw(arm: ArmModel, grip_pct: float, exercise) -> tuple[float, bool]:
-    """(start yaw, whether its pose is start_pose's lowest) of a set grip's guess."""
+def _guess_yaw(arm: ArmModel, grip_pct: float, exercise) -> tuple[float, bool, float | None]:
+    """(start yaw, whether its pose is start_pose's lowest, start rotation or None) of a
+    set grip's guess: the rotation is turned only where no held-rotation pose gives the
+    grip (poses.start_for_grip; Model C)."""
     try:
-        return yaw_for_grip(arm, grip_pct, exercise, lowest=False), False
+        return yaw_for_grip(arm, grip_pct, exercise, lowest=False), False, None
     except PlanningError:
-        return yaw_for_grip(arm, grip_pct, exercise), True
+        yaw, rotation = start_for_grip(arm, grip_pct, exercise)
+        return yaw, True, rotation
 
 
 def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_rad=None):
@@ -119,13 +122,13 @@ def initial_guess(arm: ArmModel, settings: PlanSettings, start_yaw, yaw_guess_ra
     # below), unless no such pose gives a set grip: then the pose of the grip's yaw that
     # does (its pitch lower, start_pose). The same guesses as before the floor, so plans
     # that need no lower pitch start where they did.
-    pose_yaw, lowest = start_yaw or 0.0, start_yaw is not None
+    pose_yaw, lowest, rotation = start_yaw or 0.0, start_yaw is not None, None
     if YAW in arm.chain_names and start_yaw is None and settings.grip_choice != "free" \
             and yaw_guess_rad is None:     # a set grip met by a constraint
-        yaw, lowest = _guess_yaw(arm, float(settings.grip_choice), exercise)
+        yaw, lowest, rotation = _guess_yaw(arm, float(settings.grip_choice), exercise)
         pose_yaw = yaw if lowest else 0.0
-    q = np.linspace(start_pose(arm, exercise, pose_yaw, lowest), end_pose(arm, exercise, 0.0),
-                    knots)
+    q = np.linspace(start_pose(arm, exercise, pose_yaw, lowest, rotation),
+                    end_pose(arm, exercise, 0.0), knots)
     if YAW in arm.chain_names:
         q[:, arm.chain_index(YAW)] = np.linspace(yaw, yaw / 2.0, knots)
     if arm.layout.planar:

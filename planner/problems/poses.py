@@ -35,16 +35,17 @@ def starts_on_chest(arm: ArmModel, exercise: Exercise) -> bool:
 
 
 def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
-               lowest: bool = True) -> np.ndarray:
+               lowest: bool = True, rotation: float | None = None) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
-    shoulder rotation) at 0. When the bar starts on the chest, each arm's pitch is the
+    shoulder rotation) at 0, or the shoulder rotation at `rotation` (rad) when it is given
+    (a Model C guess's start: start_for_grip). When the bar starts on the chest, each arm's pitch is the
     lowest of its range (the cited extension floor, planner.inputs.chest) at which its
     hand still reaches the chest, with the elbow that puts the hand there
     (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
     them go. Raised above the floor, the forearm points straight out of the chest.
     `lowest=False`: from the top of the plan's start-pitch range instead (start_pitch_range:
     the exercise's pitch, the study's rule), the initial guesses of plans that choose it."""
-    q = _full_pose(arm, exercise.start_pose_rad(), yaw)
+    q = _full_pose(arm, exercise.start_pose_rad(), yaw, rotation)
     if starts_on_chest(arm, exercise):
         for j, name in enumerate(arm.chain_names):
             if urdf.unsided(name) == ELBOW:
@@ -84,18 +85,23 @@ def end_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0) -> np.ndarray:
     return _full_pose(arm, exercise.end_pose_rad(), yaw)
 
 
-def _full_pose(arm: ArmModel, pose: dict, yaw: float) -> np.ndarray:
+def _full_pose(arm: ArmModel, pose: dict, yaw: float,
+               rotation: float | None = None) -> np.ndarray:
     q = np.zeros(arm.nq)
-    for j, _, value in posed_joints(arm, dict(pose, **{YAW: yaw})):
+    # Only a given rotation overrides the pose's: 0 in its place would override an
+    # exercise that sets one.
+    extra = {YAW: yaw} if rotation is None else {YAW: yaw, ROTATION: rotation}
+    for j, _, value in posed_joints(arm, dict(pose, **extra)):
         q[j] = value
     return q
 
 
 def grip_at_yaw(arm: ArmModel, yaw: float, exercise: Exercise | None = None,
-                lowest: bool = True) -> tuple[float, float]:
-    """(cm, %) grip of the start pose with this yaw (start_pose's `lowest`), from
-    Pinocchio's kinematics."""
-    lateral = arm.hand_positions(start_pose(arm, exercise or flat_bench(), yaw, lowest))[0, 1]
+                lowest: bool = True, rotation: float | None = None) -> tuple[float, float]:
+    """(cm, %) grip of the start pose with this yaw (start_pose's `lowest` and
+    `rotation`), from Pinocchio's kinematics."""
+    pose = start_pose(arm, exercise or flat_bench(), yaw, lowest, rotation)
+    lateral = arm.hand_positions(pose)[0, 1]
     return quantities.grip_width(lateral, arm.subject.biacromial_m)
 
 
@@ -132,12 +138,12 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
 
 
-def _grip_or_nan(arm, yaw, exercise, lowest) -> float:
+def _grip_or_nan(arm, yaw, exercise, lowest, rotation=None) -> float:
     """The grip (%) of the start pose at this yaw, NaN where no start pose puts the hand on
     the chest (at the widest yaws with the pitch on its floor the forearm, turned towards
     the feet, keeps the hand above the chest): no bracket is found across it."""
     try:
-        return grip_at_yaw(arm, yaw, exercise, lowest)[1]
+        return grip_at_yaw(arm, yaw, exercise, lowest, rotation)[1]
     except PlanningError:
         return float("nan")
 
@@ -150,13 +156,72 @@ YAW_SCAN_POINTS = 31
 GRIP_AT_BOUND_TOL_PCT = 1e-4
 
 
-def _bisect(arm, grip_pct, exercise, low, high, rising, lowest=True) -> float:
+def _bisect(arm, grip_pct, exercise, low, high, rising, lowest=True, rotation=None,
+            steps=60) -> float:
     """The yaw in [low, high] with this grip, the grip rising (or falling) over it."""
-    for _ in range(60):
+    for _ in range(steps):
         mid = 0.5 * (low + high)
-        below = grip_at_yaw(arm, mid, exercise, lowest)[1] < grip_pct
+        below = grip_at_yaw(arm, mid, exercise, lowest, rotation)[1] < grip_pct
         low, high = (mid, high) if below == rising else (low, mid)
     return 0.5 * (low + high)
+
+
+def start_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = None,
+                   lowest: bool = True) -> tuple[float, float | None]:
+    """(start yaw, start shoulder rotation) rad of a start pose with this grip; rotation
+    None is the exercise's (0). First yaw_for_grip with the rotation held, so every grip
+    that scan reaches gets the same yaw and pose as before; only an arm that has a
+    shoulder rotation (one arm: Model C) then tries others within its cited range (AAOS,
+    urdf RANGE_OF_MOTION_RAD), the smallest first, so that the pose stays nearest the held
+    one. The rotation turns the bent forearm about the upper arm: measured on
+    examples/loaded.yaml (rom's chest start) the held scan reaches 100.0-222.4 %, with
+    70 deg of external rotation 214-341 % (yaw 0-60 deg). A grip the arm is not long
+    enough for is refused without the scan."""
+    try:
+        return yaw_for_grip(arm, grip_pct, exercise, lowest=lowest), None
+    except PlanningError as held:
+        if ROTATION not in arm.chain_names or len(arm.layout.hands) != 1:
+            raise
+        refusal = str(held)
+    exercise = exercise or flat_bench()
+    widest = _widest_grip_pct(arm)
+    if grip_pct > widest:
+        raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
+                            f"pose: its hand cannot be {grip_pct:g} % of biacromial out "
+                            f"with the bar on the chest (at most {widest:.1f} %, the arm "
+                            "straight)")
+    low, high = arm.limits()[:2]
+    yaw, turn = arm.chain_index(YAW), arm.chain_index(ROTATION)
+    yaws = np.linspace(low[yaw], high[yaw], ROTATION_SCAN_YAWS)
+    rotations = sorted((r for r in np.linspace(low[turn], high[turn], ROTATION_SCAN_POINTS)
+                        if abs(r) > 1e-9), key=lambda r: (abs(r), -r))
+    seen = []
+    for rotation in rotations:
+        grips = [_grip_or_nan(arm, y, exercise, lowest, rotation) for y in yaws]
+        seen += grips
+        for i in range(len(yaws) - 1):
+            if min(grips[i], grips[i + 1]) <= grip_pct <= max(grips[i], grips[i + 1]):
+                return _bisect(arm, grip_pct, exercise, yaws[i], yaws[i + 1],
+                               grips[i] < grips[i + 1], lowest, rotation,
+                               steps=ROTATION_BISECT_STEPS), float(rotation)
+    raise PlanningError(f"{refusal}; with the shoulder rotation turned within its range "
+                        f"too: {np.nanmin(seen):.1f}-{np.nanmax(seen):.1f} %")
+
+
+def _widest_grip_pct(arm: ArmModel) -> float:
+    """The widest grip (%) any pose of a one-arm model could have with its hand at the
+    chest's height: the straight arm's length (Pinocchio, all joints 0) as the hypotenuse."""
+    length = float(np.linalg.norm(arm.hand_positions(np.zeros(arm.nq))[0]))
+    out = np.sqrt(max(length ** 2 - arm.subject.chest_depth_m ** 2, 0.0))
+    return 100.0 * (1.0 + 2.0 * out / arm.subject.biacromial_m)
+
+
+# The rotation scan (start_for_grip): 20 deg steps of Model C's -70-90 deg rotation, each
+# on a 10 deg yaw grid (0-80 deg); each grip costs ~0.2-0.5 s of chest-start kinematics,
+# so a coarse grid, then 40 bisection steps (~1e-11 rad on a 10 deg bracket).
+ROTATION_SCAN_POINTS = 9
+ROTATION_SCAN_YAWS = 9
+ROTATION_BISECT_STEPS = 40
 
 
 def hand_y_for_grip(grip_pct: float, biacromial_m: float) -> float:
