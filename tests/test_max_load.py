@@ -150,13 +150,16 @@ def test_a_bad_subject_file_names_the_file_and_field(tmp_path, no_solve, capsys)
 
 
 def test_a_grip_the_arm_cannot_reach_is_refused_before_the_build():
+    """400 %: wider than this lifter's straight arm can be with the hand on the chest
+    (371.4 %; 200 % was refused here while the guess held the rotation at 0 and the pitch
+    at -22.5 deg, and the chest start reached 100-144.2 %)."""
     from planner.inputs.settings import PlanningError
     from planner.model.arm import ArmModel
     from planner.problems.max_load_arm import MAX_LOAD_TORQUE
     subject = _subject()
-    settings = PlanSettings(model="C", grip=200.0)
+    settings = PlanSettings(model="C", grip=400.0)
     arm = ArmModel.build(subject, "C", settings.inertia, settings.exercise)
-    with pytest.raises(PlanningError, match="grip 200 % is not reachable"):
+    with pytest.raises(PlanningError, match="grip 400 % is not reachable"):
         MAX_LOAD_TORQUE.context(subject, arm, settings)
 
 

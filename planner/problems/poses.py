@@ -175,21 +175,22 @@ def start_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = N
     urdf RANGE_OF_MOTION_RAD), the smallest first, so that the pose stays nearest the held
     one. The rotation turns the bent forearm about the upper arm: measured on
     examples/loaded.yaml (rom's chest start) the held scan reaches 100.0-222.4 %, with
-    70 deg of external rotation 214-341 % (yaw 0-60 deg). A grip the arm is not long
-    enough for is refused without the scan."""
-    try:
-        return yaw_for_grip(arm, grip_pct, exercise, lowest=lowest), None
-    except PlanningError as held:
-        if ROTATION not in arm.chain_names or len(arm.layout.hands) != 1:
-            raise
-        refusal = str(held)
+    70 deg of external rotation 214-341 % (yaw 0-60 deg). Such an arm is first refused,
+    without a scan, a grip wider than its straight arm could be at the chest's height."""
     exercise = exercise or flat_bench()
-    widest = _widest_grip_pct(arm)
+    turns = ROTATION in arm.chain_names and len(arm.layout.hands) == 1
+    widest = _widest_grip_pct(arm, exercise) if turns else np.inf
     if grip_pct > widest:
         raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
                             f"pose: its hand cannot be {grip_pct:g} % of biacromial out "
                             f"with the bar on the chest (at most {widest:.1f} %, the arm "
                             "straight)")
+    try:
+        return yaw_for_grip(arm, grip_pct, exercise, lowest=lowest), None
+    except PlanningError as held:
+        if not turns:
+            raise
+        refusal = str(held)
     low, high = arm.limits()[:2]
     yaw, turn = arm.chain_index(YAW), arm.chain_index(ROTATION)
     yaws = np.linspace(low[yaw], high[yaw], ROTATION_SCAN_YAWS)
@@ -208,17 +209,19 @@ def start_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = N
                         f"too: {np.nanmin(seen):.1f}-{np.nanmax(seen):.1f} %")
 
 
-def _widest_grip_pct(arm: ArmModel) -> float:
-    """The widest grip (%) any pose of a one-arm model could have with its hand at the
-    chest's height: the straight arm's length (Pinocchio, all joints 0) as the hypotenuse."""
+def _widest_grip_pct(arm: ArmModel, exercise: Exercise) -> float:
+    """The widest grip (%) any start pose of a one-arm model could have: the straight
+    arm's length (Pinocchio, all joints 0) as the hypotenuse over the chest's height when
+    the bar starts on it, else the length itself."""
     length = float(np.linalg.norm(arm.hand_positions(np.zeros(arm.nq))[0]))
-    out = np.sqrt(max(length ** 2 - arm.subject.chest_depth_m ** 2, 0.0))
+    height = arm.subject.chest_depth_m if starts_on_chest(arm, exercise) else 0.0
+    out = np.sqrt(max(length ** 2 - height ** 2, 0.0))
     return 100.0 * (1.0 + 2.0 * out / arm.subject.biacromial_m)
 
 
 # The rotation scan (start_for_grip): 20 deg steps of Model C's -70-90 deg rotation, each
 # on a 10 deg yaw grid (0-80 deg); each grip costs ~0.2-0.5 s of chest-start kinematics,
-# so a coarse grid, then 40 bisection steps (~1e-11 rad on a 10 deg bracket).
+# so a coarse grid, then 40 bisection steps (~2e-13 rad on a 10 deg bracket).
 ROTATION_SCAN_POINTS = 9
 ROTATION_SCAN_YAWS = 9
 ROTATION_BISECT_STEPS = 40
