@@ -198,6 +198,26 @@ def test_a_failed_plan_is_not_computed_with_its_reason():
     assert any(p["status"] == "failed" for p in result["plans"])
 
 
+def test_a_failed_plans_reason_says_what_its_refinement_gave():
+    """The refinement's outcome (planner.solve.refine's record, FAKE numbers here) is part
+    of the measured reason: the coarse plan's warning alone says more intervals may help."""
+    fake = _fake(fail_grip=200.0)
+    solve = fake.solve
+
+    def refined_and_failed(subject, settings):
+        plan = solve(subject, settings)
+        if plan.status != "solved":
+            plan.solver["refinement"] = {
+                "from_intervals": 40, "to_intervals": 80, "fine_status": "failed",
+                "fine_max_resimulation_error": 0.03, "fine_warnings": ["FAKE fine failure"],
+                "kept": "original mesh"}
+        return plan
+    result = validate(_setup(), solve=refined_and_failed, find_max_load=fake.max_load)
+    note = _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
+    assert ("FAKE failure; re-solved on 80 intervals: failed, re-simulation error 3.00e-02 "
+            "(FAKE fine failure); the 40-interval plan is the one reported") in note
+
+
 def test_torque_plans_have_no_joint_reactions_or_activations():
     result = _validate(_fake(), "torque")
     rows = _rows(result)

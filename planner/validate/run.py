@@ -59,6 +59,7 @@ class Solved:
             return PlanMissing(f"{need.label()}: {error}")
         wall = time.perf_counter() - started
         why = "; ".join(plan.warnings) or plan.solver.get("status", "failed")
+        why += _refinement_note(plan)
         # A refined plan's mesh differs from the asked one: its interval count says so.
         self.timings.append({"what": need.label(), "status": plan.status, "bar_load_kg": load,
                              "intervals": len(plan.time_s) - 1, "objective": plan.objective,
@@ -87,6 +88,20 @@ class Solved:
 
     def load_note(self, condition: Condition) -> str:
         return f"bar {self.load_kg(condition):.1f} kg ({condition.load_rule()})"
+
+
+def _refinement_note(plan) -> str:
+    """What the re-solve on a finer mesh gave when it was not kept (planner.solve.refine):
+    without it a failed plan's reason says only that more intervals may help, when they
+    were tried."""
+    tried = plan.solver.get("refinement")
+    if not tried or tried.get("kept") == "refined":
+        return ""
+    said = "; ".join(tried.get("fine_warnings", ()))
+    return (f"; re-solved on {tried['to_intervals']} intervals: {tried['fine_status']}, "
+            f"re-simulation error {tried['fine_max_resimulation_error']:.2e}"
+            + (f" ({said})" if said else "") + f"; the {tried['from_intervals']}-interval "
+            "plan is the one reported")
 
 
 def _papers(measurements: dict) -> dict:
