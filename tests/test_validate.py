@@ -67,6 +67,19 @@ def test_no_sticking_period_without_a_dip():
     assert period["has_sticking_period"] == 0 and period["sticking_start_s"] is None
 
 
+def test_the_rest_at_lockout_is_no_sticking_period():
+    """Up and slowing to rest, the bar sinking 2 um at the knot before the end and
+    settling 1 um back (the rest's undershoot, as on the 140 % muscle max-load): a local
+    minimum of the velocity before the last knot, but the bar never speeds up again after
+    it, so it is the lockout, not a sticking point."""
+    z = _height(lambda t: np.sin(np.pi * t / 2.0) ** 2)
+    z[-2], z[-1] = z[-3] - 2e-6, z[-3] - 1e-6
+    v = vertical_velocity(T, z)
+    assert v[-2] < min(v[-3], v[-1]) and v[-2] < 0       # the minimum the old rule took
+    assert sticking_period(T, z)["has_sticking_period"] == 0
+    assert sticking_period(T, _height(dip))["has_sticking_period"] == 1
+
+
 @pytest.mark.parametrize("angle_deg", [30.0, 60.3, 90.0, 110.0])
 def test_take_off_angle_of_a_straight_path(angle_deg):
     # A straight path at a known angle towards the head (-x), then straight up.

@@ -41,10 +41,14 @@ def _first_local_max(v: np.ndarray, start: int) -> int | None:
 
 
 def _first_local_min(v: np.ndarray, start: int) -> int | None:
-    """First local minimum after `start`, before lockout (the last knot, where the plan
-    comes to rest, is the end of the lift, not a sticking point)."""
+    """First local minimum after `start`, before lockout: one after which the bar speeds
+    up again (by more than MOVING_UP_M_S). The lift's end, where the plan comes to rest,
+    is not a sticking point, and neither is a minimum the rest leaves a knot before it:
+    measured on the 52.1 kg muscle max-load at 140 % (150 intervals) the bar sank at
+    0.14 mm/s at knot 149 of 150 and the last knot's one-sided difference was higher, so
+    the deceleration to lockout counted as a 0.64 s sticking period."""
     for i in range(start + 1, len(v) - 1):
-        if v[i] < v[i - 1] and v[i] <= v[i + 1]:
+        if v[i] < v[i - 1] and v[i] <= v[i + 1] and v[i + 1:].max() > v[i] + MOVING_UP_M_S:
             return i
     return None
 
