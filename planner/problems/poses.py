@@ -38,9 +38,9 @@ def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
                lowest: bool = True, rotation: float | None = None) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
     shoulder rotation) at 0, or the shoulder rotation at `rotation` (rad) when it is given
-    (a Model C guess's start: start_for_grip). When the bar starts on the chest, each arm's pitch is the
-    lowest of its range (the cited extension floor, planner.inputs.chest) at which its
-    hand still reaches the chest, with the elbow that puts the hand there
+    (a Model C guess's start: start_for_grip). When the bar starts on the chest, each arm's
+    pitch is the lowest of its range (the cited extension floor, planner.inputs.chest) at
+    which its hand still reaches the chest, with the elbow that puts the hand there
     (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
     them go. Raised above the floor, the forearm points straight out of the chest.
     `lowest=False`: from the top of the plan's start-pitch range instead (start_pitch_range:
