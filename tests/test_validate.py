@@ -67,6 +67,19 @@ def test_no_sticking_period_without_a_dip():
     assert period["has_sticking_period"] == 0 and period["sticking_start_s"] is None
 
 
+def test_the_rest_at_lockout_is_no_sticking_period():
+    """Up and slowing to rest, the bar sinking 2 um at the knot before the end and
+    settling 1 um back (the rest's undershoot, as on the 140 % muscle max-load): a local
+    minimum of the velocity before the last knot, but the bar never speeds up again after
+    it, so it is the lockout, not a sticking point."""
+    z = _height(lambda t: np.sin(np.pi * t / 2.0) ** 2)
+    z[-2], z[-1] = z[-3] - 2e-6, z[-3] - 1e-6
+    v = vertical_velocity(T, z)
+    assert v[-2] < min(v[-3], v[-1]) and v[-2] < 0       # the minimum the old rule took
+    assert sticking_period(T, z)["has_sticking_period"] == 0
+    assert sticking_period(T, _height(dip))["has_sticking_period"] == 1
+
+
 @pytest.mark.parametrize("angle_deg", [30.0, 60.3, 90.0, 110.0])
 def test_take_off_angle_of_a_straight_path(angle_deg):
     # A straight path at a known angle towards the head (-x), then straight up.
@@ -196,6 +209,26 @@ def test_a_failed_plan_is_not_computed_with_its_reason():
     assert row["verdict"] == NOT_COMPUTED and row["ours"] is None
     assert "flat-bench at 200 % grip failed: FAKE failure" in row["note"]
     assert any(p["status"] == "failed" for p in result["plans"])
+
+
+def test_a_failed_plans_reason_says_what_its_refinement_gave():
+    """The refinement's outcome (planner.solve.refine's record, FAKE numbers here) is part
+    of the measured reason: the coarse plan's warning alone says more intervals may help."""
+    fake = _fake(fail_grip=200.0)
+    solve = fake.solve
+
+    def refined_and_failed(subject, settings):
+        plan = solve(subject, settings)
+        if plan.status != "solved":
+            plan.solver["refinement"] = {
+                "from_intervals": 40, "to_intervals": 80, "fine_status": "failed",
+                "fine_max_resimulation_error": 0.03, "fine_warnings": ["FAKE fine failure"],
+                "kept": "original mesh"}
+        return plan
+    result = validate(_setup(), solve=refined_and_failed, find_max_load=fake.max_load)
+    note = _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
+    assert ("FAKE failure; re-solved on 80 intervals: failed, re-simulation error 3.00e-02 "
+            "(FAKE fine failure); the 40-interval plan is the one reported") in note
 
 
 def test_torque_plans_have_no_joint_reactions_or_activations():
