@@ -168,3 +168,32 @@ def test_a_grip_at_the_yaw_bound_gets_the_bound():
     assert yaw_for_grip(arm, beyond, settings.exercise, near_rad=bound) == bound
     lower = yaw_for_grip(arm, beyond, settings.exercise)
     assert lower < bound - 0.1      # the other branch's yaw exists: the test would catch it
+
+
+@pytest.mark.parametrize("example, model", [("case-shoulder", "B"), ("loaded", "C"),
+                                            ("asymmetric", "B2")])
+def test_the_hands_highest_point_is_the_closed_forms(example, model):
+    """chest_start._highest's closed form (the height is a sinusoid of the elbow angle)
+    against a dense scan of the elbow's range, at random poses of each arm."""
+    from planner.problems.chest_start import _highest
+    arm = ArmModel.build(read_subject(EXAMPLES / f"{example}.yaml"), model, "anatomical",
+                         exercises.flat_bench())
+    low, high = arm.limits()[0], arm.limits()[1]
+    rng = np.random.default_rng(7)
+    elbows = [j for j, name in enumerate(arm.chain_names) if name.endswith("elbow")]
+    for _ in range(5):
+        q = low + (high - low) * rng.random(arm.nq)
+        for elbow in elbows:
+            angle, top = _highest(arm, q, elbow)
+            assert low[elbow] <= angle <= high[elbow]
+            grid = np.linspace(low[elbow], high[elbow], 2001)
+            scanned = []
+            for e in grid:
+                trial = q.copy()
+                trial[elbow] = e
+                scanned.append(hand_height(arm, trial, elbow))
+            # Never below the scan's best, and no higher than the scan's spacing allows.
+            assert max(scanned) - 1e-12 <= top <= max(scanned) + 1e-6
+            trial = q.copy()
+            trial[elbow] = angle
+            assert hand_height(arm, trial, elbow) == pytest.approx(top, abs=1e-15)

@@ -22,10 +22,8 @@ from ..model.arm import ArmModel
 
 ELBOW = "elbow"
 PITCH = "shoulder_pitch"
-_SCAN = 73           # elbow angles scanned for the highest hand, then refined
-_REFINE = 40         # golden-section / bisection steps (to ~1e-8 of the range)
+_REFINE = 40         # bisection steps (to ~1e-8 of the range)
 _PITCH_SCAN = 13     # pitches scanned for the lowest one that reaches the chest (~11 deg)
-_GOLDEN = (np.sqrt(5.0) - 1.0) / 2.0
 
 
 def hand_height(arm: ArmModel, q: np.ndarray, elbow: int) -> float:
@@ -47,17 +45,27 @@ def _with(q, **changes):
 
 
 def _highest(arm, q, elbow) -> tuple[float, float]:
-    """(elbow angle, height) of the hand's highest point over the elbow's range."""
+    """(elbow angle, height) of the hand's highest point over the elbow's range.
+
+    Closed form: with the other joints held, the elbow turns everything beyond it rigidly
+    about its own axis, so the hand's height is A + B cos(e) + C sin(e), and three
+    evaluations (e = 0, pi/2, pi) give A, B and C exactly. Its maximum over the range is
+    at e* = atan2(C, B) (or a 2 pi turn of it) when that is inside, else at the higher
+    end. It replaced a 73-point scan refined by a golden section (154 kinematics calls a
+    call, 2x of them repeated): the chest start's pitch search calls this ~50 times a
+    pose, and with the cited pitch floor a grip's yaw scan took 94 s of case-shoulder's
+    108 s plan (cProfile, 2026-12-20); the answers agree to the section's 1e-8."""
     low, high = arm.limits()[0][elbow], arm.limits()[1][elbow]
     height = lambda e: hand_height(arm, _with(q, e=(elbow, e)), elbow)   # noqa: E731
-    grid = np.linspace(low, high, _SCAN)
-    top = int(np.argmax([height(e) for e in grid]))
-    a, b = grid[max(top - 1, 0)], grid[min(top + 1, _SCAN - 1)]
-    for _ in range(_REFINE):      # golden section: one maximum between the neighbours
-        c, d = b - _GOLDEN * (b - a), a + _GOLDEN * (b - a)
-        a, b = (a, d) if height(c) > height(d) else (c, b)
-    e = 0.5 * (a + b)
-    return e, height(e)
+    h0, h1, h2 = height(0.0), height(0.5 * np.pi), height(np.pi)
+    mean, b = 0.5 * (h0 + h2), 0.5 * (h0 - h2)
+    c = h1 - mean
+    top = float(np.arctan2(c, b))
+    inside = [e for e in (top - 2 * np.pi, top, top + 2 * np.pi) if low <= e <= high]
+    if inside:
+        return inside[0], height(inside[0])
+    ends = [(float(low), height(low)), (float(high), height(high))]
+    return max(ends, key=lambda end: end[1])
 
 
 def on_chest(arm: ArmModel, q: np.ndarray, pitch: int, elbow: int) -> tuple[float, float]:
