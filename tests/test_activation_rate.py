@@ -103,15 +103,18 @@ def test_a_solved_small_muscle_plan_keeps_its_activation_rates():
     assert margins.min() < 1e-4          # the bound is active somewhere
 
 
-@pytest.mark.slow      # 50 s (measured 2026-12-19) to 3 min: a 100-interval muscle NLP built and solved
+@pytest.mark.slow      # 112 s (measured 2026-12-20, load 4): 100 intervals, then 140
 def test_the_loaded_elbow_pain_muscle_plan_passes_its_self_checks():
-    """The shipped loaded elbow-pain example with muscles (one start, 100 intervals, no
+    """The shipped loaded elbow-pain example with muscles (one start, the product's mesh
     refinement): collocation, re-simulation at its own tolerance, constraints and
     reserves pass, and the activations keep the rate bound, which binds (an activation
-    falls as fast as deactivation allows, factor 0.72 per 20 ms interval)."""
+    falls as fast as deactivation allows, factor 0.72 per 20 ms interval). Since the
+    chest start's cited pitch floor (172.5 % grip) the 100-interval plan fails
+    re-simulation in its last two intervals (2.19e-3, lockout) and is refined to 140
+    (3.1e-4, objective 4.597606 -> 4.597838); before it, 100 intervals passed."""
     from planner.solve.multistart import plan
     result = plan(elbow_subject(), PlanSettings(model="C", inertia="anatomical",
-                                                actuation="muscle", starts=1, refine=False))
+                                                actuation="muscle", starts=1))
     assert result.status == "solved", result.warnings
     assert result.max_resimulation_error <= result.resimulation_tolerance
     assert max(result.muscles["max_reserve_Nm"].values()) <= 1.0
