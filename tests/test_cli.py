@@ -126,8 +126,10 @@ def test_progress_goes_to_stderr_and_quiet_silences_it(tmp_path, capsys):
     args = [str(EXAMPLES / "average.yaml"), "--no-figures", "--no-curves"]
     assert main(args + ["--out", str(tmp_path / "a")]) == EXIT_OK
     out, err = capsys.readouterr()
-    assert "plan-lift: start 1/3: solved, objective" in err and "start 3/3" in err
-    assert "start 1/3" not in out
+    # The default 3 starts and one with the chest start pitch held on its top
+    # (planner.problems.held_pitch).
+    assert "plan-lift: start 1/4: solved, objective" in err and "start 4/4" in err
+    assert "start 1/4" not in out
     assert main(args + ["--quiet", "--out", str(tmp_path / "b")]) == EXIT_OK
     assert capsys.readouterr().err == ""
 
