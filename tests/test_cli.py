@@ -20,7 +20,15 @@ def test_examples_shipped():
 EXAMPLE_ARGS = {"asymmetric.yaml": ["--no-curves"]}
 
 
-@pytest.mark.parametrize("example", EXAMPLE_FILES)
+# Measured on a fresh clone beside the slow tier (2026-12-20, load 3-5): loaded-elbow-pain
+# 257 s, asymmetric 224 s, loaded-shoulder-pain 102 s (the held-pitch start, the cited
+# pitch floor's wider grips and the two-arm level band): the slow tier plans them.
+SLOW_EXAMPLES = {"loaded-elbow-pain.yaml", "asymmetric.yaml", "loaded-shoulder-pain.yaml"}
+
+
+@pytest.mark.parametrize("example", [
+    pytest.param(name, marks=pytest.mark.slow) if name in SLOW_EXAMPLES else name
+    for name in EXAMPLE_FILES])
 def test_plan_each_example(example, tmp_path, capsys):
     out = tmp_path / "out"
     assert main([str(EXAMPLES / example), "--out", str(out)]

@@ -262,7 +262,8 @@ def test_loaded_asymmetric_lifter_with_model_c2_gets_a_valid_plan(tmp_path):
     assert p["effort_Nms"]["left_elbow"] < p["effort_Nms"]["right_elbow"]
 
 
-def test_two_arm_grip_curve_of_an_asymmetric_lifter():
+@pytest.mark.slow      # 479 s on 2026-12-20 (load 3-4): the free plan and two curve points,
+def test_two_arm_grip_curve_of_an_asymmetric_lifter():   # each with the held-pitch start
     from cli.files import read_subject
     subject = read_subject(str(REPO / "examples" / "asymmetric.yaml"))
     settings = PlanSettings(model="B2", inertia="anatomical", starts=1, refine=False)
@@ -273,11 +274,13 @@ def test_two_arm_grip_curve_of_an_asymmetric_lifter():
     for p in curve["points"]:
         assert p["grip_width_pct_actual"] == pytest.approx(p["grip_pct"], abs=1e-6)
         assert set(p["start_flare_deg"]) == {"right", "left"}
-    # With the bar on the chest the free grip lands at 151.1 % (measured; objective 3719.86;
+    # With the cited pitch floor (2026-12-20) the free grip lands at 161.4 % (measured,
+    # objective 3541.79, tests/regression/baseline.json asymmetric/B2); before it at 151.1 %
+    # (objective 3719.86;
     # without the chest, pushing along the bar: 198 %): the start on the chest reaches
     # 100-155 % (the lead arm's pitch held at -22.5 deg, README "What the chest changes").
     # Both fixed grips cost more than the free plan, the narrower one most (measured
     # 4330.95 at 140 %, 5168.64 at 120 %).
     at_120, at_140 = (p["objective"] for p in curve["points"])
-    assert 140.0 < free.grip_width_pct < 160.0
+    assert 140.0 < free.grip_width_pct < 170.0
     assert free.objective < at_140 < at_120

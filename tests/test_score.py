@@ -82,7 +82,9 @@ def test_the_plans_own_path_scores_within_3_pct_and_a_worse_one_clearly_more(
     assert code == EXIT_OK
     bad = json.loads(capsys.readouterr().out)
     assert bad["excess_effort_pct"]["total"] >= 4.0 + abs(result["excess_effort_pct"]["total"])
-    assert bad["max_path_difference_cm"] > 8.0
+    # Measured 7.90 cm for the 10 cm bow on case-elbow's 163.2 % plan (since the cited
+    # pitch floor, 2026-12-20; more than 8 on the earlier 100 % plan): most of the bow.
+    assert bad["max_path_difference_cm"] > 7.0
     assert bad["repetitions"][0]["path_difference_towards"] == "feet"
     assert "over your shoulders sooner" in bad["repetitions"][0]["advice"]
 

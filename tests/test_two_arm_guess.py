@@ -109,4 +109,6 @@ def test_the_guess_stays_within_half_a_percent_of_the_study_guess_optimum(monkey
     assert new.status == old.status == "solved"
     assert new.objective <= old.objective * 1.005
     assert new.grip_width_pct == pytest.approx(old.grip_width_pct, abs=0.01)
-    assert new.solver["iterations"] * 5 < old.solver["iterations"]
+    # Measured 90 against 436 iterations (4.8x) with the cited pitch floor and the bar's
+    # 0.1 mm level band (2026-12-20); 27 against 547 before them.
+    assert new.solver["iterations"] * 4 < old.solver["iterations"]
