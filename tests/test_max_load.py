@@ -104,15 +104,11 @@ def test_the_max_load_plan_passes_its_self_checks(torque_max):
     assert {"time_s", "bar_height_cm", "muscle"} <= set(result.to_dict()["strength"]["sticking"])
 
 
-@pytest.mark.xfail(strict=True, reason=(
-    "known since the cited pitch floor (2026-12-20): checks.check_load_holdable tests the "
-    "start pose at the pitch's floor for the set grip's yaw, but the plan chooses its start "
-    "pitch in its range, so 97 % of this max-load is refused before solving ('cannot hold "
-    "it at the start'); trying the range's top pose too did not help, the plan's own start "
-    "pose is in between"))
+@pytest.mark.slow      # two ordinary plans, 27.8 s (measured 2026-12-20, under load)
 def test_the_max_load_is_maximal(torque_max):
     """The ordinary planner (load in the URDF) solves 3 % under the max load and cannot
-    plan 3 % over it."""
+    plan 3 % over it. (A strict xfail until the start-hold check searched the plan's own
+    start pitches, planner.problems.start_hold: it refused the 97 % load before solving.)"""
     settings, result = torque_max
     subject, grip = _subject(), replace(settings, grip=120.0)
     assert _ordinary_plan_status(subject, grip, 0.97 * result.max_load_kg) == "solved"

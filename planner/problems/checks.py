@@ -12,7 +12,8 @@ from ..inputs import strength
 from ..inputs.settings import (HAND_ON_BAR, MAX_DURATION_S, MAX_INTERVALS, MIN_INTERVALS,
                                InfeasibleLoad, PlanningError, PlanSettings)
 from ..model.arm import ArmModel
-from .poses import YAW, posed_joints, start_pose
+from .poses import posed_joints, start_pose
+from .start_hold import easiest_hold, floor_holds
 
 
 def check_settings(settings: PlanSettings, arm: ArmModel) -> None:
@@ -86,29 +87,23 @@ def _check_poses_in_range(settings: PlanSettings, arm: ArmModel) -> None:
 
 def check_load_holdable(arm: ArmModel, settings: PlanSettings, start_yaw) -> None:
     """At the start the bar is at rest, so every joint must at least hold it statically:
-    if gravity alone needs more than a joint's strength at every start pose the grip
-    allows, the lift is not feasible and the solver is not asked."""
+    if gravity alone needs more than a joint's strength at every start pose the plan may
+    choose (planner.problems.start_hold), the lift is not feasible and the solver is not
+    asked. The floor pitch's poses are tried first (cheap); only a load they cannot hold
+    is searched for over the plan's whole start range."""
     if not strength.uses_strength_limits(arm.subject):
         return
-    tau_max = arm.limits()[3]
-    if start_yaw is not None or YAW not in arm.chain_names:
-        yaws = [start_yaw]
-    else:                   # a free grip: the easiest start pose decides
-        low, high = (limit[arm.chain_index(YAW)] for limit in arm.limits()[:2])
-        yaws = np.linspace(low, high, 19)
-    best = None
-    for yaw in yaws:
-        q = start_pose(arm, settings.exercise, yaw or 0.0)
-        hold = np.abs(arm.gravity_torques(q))
-        ratio = hold / tau_max
-        if best is None or ratio.max() < best[0].max():
-            best = (ratio, hold)
-    ratio, hold = best
-    if ratio.max() > 1.0:
-        j = int(np.argmax(ratio))
+    hold = floor_holds(arm, settings.exercise, start_yaw)
+    if hold.worst > 1.0:
+        hold = easiest_hold(arm, settings.exercise, start_yaw, enough=1.0)
+    if hold.worst > 1.0:
+        tau_max = arm.limits()[3]
+        j = int(np.argmax(hold.share))
         name = arm.chain_names[j]
         raise InfeasibleLoad(
-            f"not feasible: holding the {arm.subject.bar_load_kg:g} kg bar at the start pose "
-            f"needs {hold[j]:.1f} N·m at {name}, {100 * ratio[j]:.0f} % of its strength "
-            f"({tau_max[j]:.1f} N·m, {strength.capacity_source(arm.side_subject(name), urdf.unsided(name))}); "
+            f"not feasible: holding the {arm.subject.bar_load_kg:g} kg bar (bar_load_kg) still "
+            f"at the start needs, at the easiest start pose the plan may choose, "
+            f"{hold.torque_Nm[j]:.1f} N·m at {name}, {100 * hold.share[j]:.0f} % of its "
+            f"strength ({tau_max[j]:.1f} N·m, "
+            f"{strength.capacity_source(arm.side_subject(name), urdf.unsided(name))}); "
             "lighten the bar, or give a measured strength with max_torque_Nm")

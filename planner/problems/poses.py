@@ -35,7 +35,8 @@ def starts_on_chest(arm: ArmModel, exercise: Exercise) -> bool:
 
 
 def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
-               lowest: bool = True, rotation: float | None = None) -> np.ndarray:
+               lowest: bool = True, rotation: float | None = None,
+               pitch_rad: float | None = None) -> np.ndarray:
     """The exercise's start pose with this yaw (chain order); joints it does not set (the
     shoulder rotation) at 0, or the shoulder rotation at `rotation` (rad) when it is given
     (a Model C guess's start: start_for_grip). When the bar starts on the chest, each arm's
@@ -44,13 +45,15 @@ def start_pose(arm: ArmModel, exercise: Exercise, yaw: float = 0.0,
     (chest_start.on_chest): the elbows as low as the shoulder's range and the forearm let
     them go. Raised above the floor, the forearm points straight out of the chest.
     `lowest=False`: from the top of the plan's start-pitch range instead (start_pitch_range:
-    the exercise's pitch, the study's rule), the initial guesses of plans that choose it."""
+    the exercise's pitch, the study's rule), the initial guesses of plans that choose it;
+    `pitch_rad`: from this pitch instead (planner.problems.start_hold's search)."""
     q = _full_pose(arm, exercise.start_pose_rad(), yaw, rotation)
     if starts_on_chest(arm, exercise):
         for j, name in enumerate(arm.chain_names):
             if urdf.unsided(name) == ELBOW:
                 pitch = arm.chain_index(name[:-len(ELBOW)] + PITCH)
-                q[pitch] = start_pitch_range(arm, exercise, pitch, j)[0 if lowest else 1]
+                q[pitch] = start_pitch_range(arm, exercise, pitch, j)[0 if lowest else 1] \
+                    if pitch_rad is None else pitch_rad
                 q[pitch], q[j] = _on_chest(arm, q, pitch, j)
     return q
 
