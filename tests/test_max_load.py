@@ -195,17 +195,17 @@ def test_muscles_bound_the_max_load_without_reserve():
     # this test 46 min long. An open finding (issue 14 part 6), not a pass.
 
 
-# --- the muscle-driven lift starts and ends still (planner.problems.still_ends) ---------
+# --- the muscle-driven lift starts still (planner.problems.still_ends) -----------------
 
 def _rest_to_rest(still: bool):
     """Model A from the study's start pose to its end pose on 6 intervals over 2 s, at rest
-    at both ends, effort minimised; with or without the still-ends term."""
-    from planner.problems.still_ends import still_ends
+    at both ends, effort minimised; with or without the still-start term."""
+    from planner.problems.still_ends import still_at_start
     arm = ArmModel.build(study_subject(), "A", inertia="study")
     ocp = OptimalControlProblem(dynamics_for(arm.dynamics.topology), 6)
     ocp.add_cost("effort", ca.sumsqr(ocp.U))
     if still:
-        ocp.add_term(still_ends())
+        ocp.add_term(still_at_start())
     ocp.build()
     q_low, q_high, v_max, tau_max = arm.limits()
     knots = ocp.N + 1
@@ -221,16 +221,16 @@ def _rest_to_rest(still: bool):
 
 
 @pytest.mark.parametrize("still", [False, True])
-def test_a_still_start_and_lockout_have_no_acceleration(still):
-    """With the term the first and last knots' accelerations are zero (and the dynamics
-    still hold); without it the same rest-to-rest problem accelerates at both ends, so
-    the term is what holds them."""
+def test_a_still_start_has_no_acceleration(still):
+    """With the term the first knot's accelerations are zero (and the dynamics still
+    hold); without it the same rest-to-rest problem accelerates at the start, so the term
+    is what holds it."""
     ocp, solution = _rest_to_rest(still)
     assert solution.success
     a = solution.extra[:, ocp.extra_rows("a")]
-    ends = np.abs(a[[0, -1]]).max()
+    start = np.abs(a[0]).max()
     if still:
-        assert ends <= 1e-6
-        assert np.abs(a[1:-1]).max() > 1.0       # it still moves in between
+        assert start <= 1e-6
+        assert np.abs(a[1:]).max() > 1.0         # it still moves after it
     else:
-        assert ends > 1.0
+        assert start > 1.0

@@ -31,7 +31,7 @@ from .load_decision import (HAND_FORCE_SIZE, LOAD_DECISION, MAX_LOAD_KG, hand_fo
                             static_hand_force)
 from .muscle_arm import (MuscleOneArm, actuation_of, check_muscle_model, muscle_arm,
                          report_muscle_plan, static_guess)
-from .still_ends import still_ends
+from .still_ends import still_at_start
 from .one_arm import resolve_start_yaw, to_plan
 
 # The first guess of the load: this fraction of the heaviest bar the joint strengths hold
@@ -87,7 +87,7 @@ class MaxLoadProblem:
             # lockout cannot: the model's elbow flexors have almost no lever at full
             # extension, README).
             constraints += [activation_rate(actuation.n_muscles, actuation.steps_from),
-                            still_ends(end=False)]
+                            still_at_start()]
             # Its knots' accelerations smoothed as the torque kind's torques are
             # (load_decision.acceleration_smoothing, weighted on its own).
             smoothing = [acceleration_smoothing()]

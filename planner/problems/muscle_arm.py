@@ -26,7 +26,7 @@ from ..report.muscle_strength import muscle_sticking
 from ..report.plan import Plan
 from . import bench_terms, muscle_terms
 from .activation_rate import activation_rate, step_bounds, step_guess
-from .still_ends import still_ends
+from .still_ends import still_at_start
 from .checks import check_settings, check_start_above_floor
 from .formulation import initial_guess, state_bounds, trajectory_guess
 from .kind import Context
@@ -91,7 +91,7 @@ class MuscleProblem:
         # Activations change no faster than a muscle's (planner.problems.activation_rate).
         constraints.append(activation_rate(n, actuation.steps_from))
         if still_start:     # as max-load's lift (planner.problems.still_ends)
-            constraints.append(still_ends(end=False))
+            constraints.append(still_at_start())
         for term in (constraints + muscle_terms.effort_terms(n)
                      + muscle_terms.load_terms(actuation, load_terms)):
             ocp.add_term(term)
@@ -127,7 +127,7 @@ def muscle_nlp_key(dynamics, actuation, intervals: int, scheme: str, max_iterati
     builders = (bench_terms.one_arm_terms, muscle_terms.effort_terms, activation_rate,
                 assembly.assemble, defects.residual, derivatives.structured_derivatives)
     if still_start:     # (the ordinary plans' key stays as it was)
-        shape, builders = shape + ("still start",), builders + (still_ends,)
+        shape, builders = shape + ("still start",), builders + (still_at_start,)
     return solver_cache.problem_key(shape, builders=builders)
 
 

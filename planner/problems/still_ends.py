@@ -1,5 +1,5 @@
-"""A muscle-driven lift starts and ends in static equilibrium: every joint's acceleration is
-zero at the first and the last knot, as well as its velocity.
+"""A muscle-driven lift (max-load's, or MuscleOneArm(still_start=True)) starts in static
+equilibrium: every joint's acceleration is zero at the first knot, as well as its velocity.
 
 Why (issue 14 part 6): a muscle's force cannot jump. Its activation follows first-order
 dynamics (planner.problems.activation_rate), so its force is continuous in time along a
@@ -7,10 +7,11 @@ continuous state, and so are the joint accelerations it causes. Before a paused 
 arm holds the bar still on the chest; the press begins when the chest's force has fallen
 to zero, so at that instant the arm holds the whole bar with nothing moving yet: a = 0.
 After lockout the bar is held still at arm's length, so the lift's last instant has a = 0
-too, but the max-load NLP poses only the start: with the model's muscles a still lockout is
+too, but the NLP poses only the start: with the model's muscles a still lockout is
 infeasible (at the 200 % lockout pose of loaded-elbow-pain no activation holds the bar, best
 residual >= 1.3 N·m; the elbow flexors' levers vanish at full extension, the omitted
-wrapping of planner/muscles/README.md), so the end stays at rest with a free acceleration.
+wrapping of planner/muscles/README.md), so the end stays at rest with a free acceleration
+(a still lockout term was written and, unused but by its own test, removed, 2026-12-20).
 A torque-driven plan (the study's formulation) has no such continuity (torques are controls
 that may jump) and does not get this term.
 
@@ -25,12 +26,6 @@ from __future__ import annotations
 from ..ocp.term import equality
 
 
-def still_ends(start: bool = True, end: bool = True) -> object:
-    """The equality: the knots' joint accelerations (implicit form) are zero at the first
-    knot (`start`) and at the last (`end`)."""
-    knots = ([0] if start else []) + (["N"] if end else [])
-    name = " and ".join(w for w, on in (("start", start), ("lockout", end)) if on)
-    return equality(f"still at {name}",
-                    lambda ocp, p: {ocp.N if k == "N" else k: ocp.acceleration(
-                        ocp.N if k == "N" else k) for k in knots},
-                    "rad/s^2")
+def still_at_start() -> object:
+    """The equality: the first knot's joint accelerations (implicit form) are zero."""
+    return equality("still at start", lambda ocp, p: {0: ocp.acceleration(0)}, "rad/s^2")
