@@ -30,6 +30,7 @@ class HeldStartPitch:
     def __init__(self, kind):
         self.kind = kind
         self.name = f"{kind.name}, start pitch held on its top"
+        self._held = {}     # id(ctx) -> (context, held chain indices, their pitch, rad)
 
     def __getattr__(self, name):           # problem, context, guess, decisions: the kind's
         if name == "kind":                 # not set yet (a copy being made): no recursion
@@ -38,17 +39,22 @@ class HeldStartPitch:
 
     def bounds(self, ctx) -> tuple:
         (x_low, x_high), u_bounds = self.kind.bounds(ctx)
-        for j in chosen_pitches(ctx.arm, ctx.settings, x_low, x_high):
+        held = chosen_pitches(ctx.arm, ctx.settings, x_low, x_high)
+        for j in held:
             x_low[0, j] = x_high[0, j]
+        # The report says which pitches were held and where: kept, not the bounds rebuilt
+        # (the context too, so that its id is not another's).
+        self._held[id(ctx)] = (ctx, held, [float(x_high[0, j]) for j in held])
         return (x_low, x_high), u_bounds
 
     def report(self, ctx, solution, ocp, timings: dict):
         plan = self.kind.report(ctx, solution, ocp, timings)
-        (x_low, x_high), _ = self.kind.bounds(ctx)
-        held = chosen_pitches(ctx.arm, ctx.settings, x_low, x_high)
+        if id(ctx) not in self._held:       # reported without bounds asked (not by solve_once)
+            self.bounds(ctx)
+        _, held, pitches = self._held.pop(id(ctx))
         multipliers = [float(solution.state_multipliers[0, j]) for j in held]
         plan.solver["start_pitch_held"] = {
-            "pitch_deg": [math.degrees(x_high[0, j]) for j in held],
+            "pitch_deg": [math.degrees(pitch) for pitch in pitches],
             "bound_multipliers": multipliers,
             # A multiplier within IPOPT's tolerance of 0 is a bound that does not bind.
             "optimum_of_free_pitch": all(m >= -ocp.ipopt_options["ipopt.tol"]
