@@ -47,6 +47,20 @@ def test_the_worker_count_follows_the_environment_and_the_idle_cores(monkeypatch
     assert parallel.worker_count() == 1
 
 
+def test_a_running_background_worker_takes_a_core(monkeypatch):
+    """Forked a moment ago it is not in the load average yet: the idle core it took is not
+    counted again (the grip curve solving beside the figures drawn ahead)."""
+    import time
+    monkeypatch.delenv(parallel.WORKERS_ENV, raising=False)
+    monkeypatch.setattr(os, "cpu_count", lambda: 2)
+    monkeypatch.setattr(os, "getloadavg", lambda: (1.0, 1.0, 1.0))      # only us
+    ahead = parallel.start_in_background([lambda: time.sleep(1.0)])
+    assert ahead is not None
+    assert parallel.worker_count() == 1
+    assert ahead.result() == [None]
+    assert parallel.worker_count() == 2
+
+
 def _same_plan(a, b):
     assert a.objective == b.objective
     np.testing.assert_array_equal(a.q_rad, b.q_rad)

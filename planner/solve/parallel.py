@@ -25,6 +25,8 @@ from ..platform.lifeline import die_with_parent, direct_children
 WORKERS_ENV = "PLAN_LIFT_WORKERS"
 _in_worker = False
 _calls: list = []
+# The background workers forked here and not yet waited for (start_in_background).
+_ahead: list = []
 
 
 def worker_count() -> int:
@@ -38,7 +40,11 @@ def worker_count() -> int:
         except ValueError:
             return 1
     cores = os.cpu_count() or 1
-    idle = int(cores - os.getloadavg()[0])
+    # A background worker still running takes a core the load average may not show yet:
+    # forked a moment ago (a plan's figures, drawn while its grip curve solves) it adds
+    # almost nothing to the 1-minute average, so the curve took that core too (3 processes
+    # on 2 cores).
+    idle = int(cores - os.getloadavg()[0]) - sum(ahead.running() for ahead in _ahead)
     return max(1, min(cores, 1 + idle))
 
 
@@ -119,6 +125,10 @@ class Background:
             _background = []
         send.close()
         self._answer = None
+        _ahead.append(self)
+
+    def running(self) -> bool:
+        return self._process.is_alive()
 
     def result(self) -> list:
         """The calls' results, in order; a call's exception is raised here."""
@@ -129,6 +139,7 @@ class Background:
                 self._answer = (False, RuntimeError(
                     f"a background worker died (exit code {self._process.exitcode})"))
             self._process.join()
+            _ahead.remove(self)
         ok, value = self._answer
         if not ok:
             raise value
