@@ -20,3 +20,42 @@ EXAMPLES = REPO / "examples"
 @pytest.fixture(scope="session")
 def average():
     return study_subject()
+
+
+class ExampleRun:
+    """One `plan-lift EXAMPLE --out DIR [flags]` run: its exit code, what it printed, the
+    folder holding its output folder (`folder`), the output folder (`out`) and its plan.json
+    (`plan`)."""
+
+    def __init__(self, code: int, printed: str, folder: pathlib.Path):
+        self.code, self.printed, self.folder, self.out = code, printed, folder, folder / "out"
+
+    @property
+    def plan(self) -> dict:
+        import json
+        return json.loads((self.out / "plan.json").read_text())
+
+
+@pytest.fixture(scope="session")
+def planned_example(tmp_path_factory):
+    """`planned_example(name, *flags)`: the shipped example planned by the command as a
+    user runs it (figures, curves), once per session however many tests read it. The plan
+    each-example test, the plan-on-its-curve test and the regression cases on the default
+    model read the same run: each was its own 20-30 s run of the same plan (figures or
+    not, --json or not: the same plan.json)."""
+    import contextlib
+    import io
+    from cli.main import main
+    runs = {}
+
+    def run(example: str, *flags: str) -> ExampleRun:
+        key = (example, flags)
+        if key not in runs:
+            folder = tmp_path_factory.mktemp(example.replace(".", "-"))
+            printed = io.StringIO()
+            with contextlib.redirect_stdout(printed):
+                code = main([str(EXAMPLES / f"{example}.yaml"), "--out", str(folder / "out"),
+                             *flags])
+            runs[key] = ExampleRun(code, printed.getvalue(), folder)
+        return runs[key]
+    return run

@@ -29,11 +29,12 @@ SLOW_EXAMPLES = {"loaded-elbow-pain.yaml", "asymmetric.yaml", "loaded-shoulder-p
 @pytest.mark.parametrize("example", [
     pytest.param(name, marks=pytest.mark.slow) if name in SLOW_EXAMPLES else name
     for name in EXAMPLE_FILES])
-def test_plan_each_example(example, tmp_path, capsys):
-    out = tmp_path / "out"
-    assert main([str(EXAMPLES / example), "--out", str(out)]
-                + EXAMPLE_ARGS.get(example, [])) == EXIT_OK
-    printed = capsys.readouterr().out
+def test_plan_each_example(example, planned_example):
+    # The run the plan-on-its-curve and regression tests read too (tests/conftest.py).
+    run = planned_example(example.removesuffix(".yaml"), *EXAMPLE_ARGS.get(example, []))
+    out, tmp_path = run.out, run.folder
+    assert run.code == EXIT_OK
+    printed = run.printed
     assert "grip width" in printed and "effort" in printed and "Solve_Succeeded" in printed
     files = {p.name for p in out.iterdir()}
     name = example.removesuffix(".yaml")

@@ -33,8 +33,11 @@ def assert_plan_on_its_curve(plan):
 
 
 @pytest.mark.parametrize("example", ONE_ARM_EXAMPLES)
-def test_plan_on_its_curve_as_shipped(example, tmp_path, capsys):
-    assert_plan_on_its_curve(_plan(EXAMPLES / f"{example}.yaml", tmp_path, capsys))
+def test_plan_on_its_curve_as_shipped(example, planned_example):
+    # The run test_cli's plan-each-example test checks too (tests/conftest.py).
+    run = planned_example(example)
+    assert run.code == 0
+    assert_plan_on_its_curve(run.plan)
 
 
 @pytest.mark.slow

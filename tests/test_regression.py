@@ -17,6 +17,8 @@ from tests.regression.make_baseline import CASES, case_key, extract
 BASELINE = json.loads((REPO / "tests" / "regression" / "baseline.json").read_text())
 # The default run checks the cheap cases; the slow tier checks every example and model.
 FAST_CASES = {"case-elbow/B", "average/A", "loaded/B", "case-elbow/C"}
+# The model a one-arm example is planned on without --model (its sides are the same).
+DEFAULT_ONE_ARM_MODEL = "B"
 
 
 def _plan_json(example, model, flags, tmp_path, capsys):
@@ -55,9 +57,16 @@ def _case_params():
 
 
 @pytest.mark.parametrize("example, model, flags", list(_case_params()))
-def test_example_keeps_its_numbers(example, model, flags, tmp_path, capsys):
+def test_example_keeps_its_numbers(example, model, flags, tmp_path, capsys, planned_example):
     key = case_key(example, model)
-    got = extract(_plan_json(example, model, flags, tmp_path, capsys))
+    if model == DEFAULT_ONE_ARM_MODEL and not flags:
+        # The example as shipped: the run test_cli and test_curve_plan_point read too
+        # (tests/conftest.py; with figures, which change no number of the plan).
+        run = planned_example(example)
+        assert run.code in (0, 1)
+        got = extract(run.plan)
+    else:
+        got = extract(_plan_json(example, model, flags, tmp_path, capsys))
     assert_same_numbers(got, BASELINE["cases"][key], key)
 
 
