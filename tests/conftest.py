@@ -24,11 +24,11 @@ def average():
 
 class ExampleRun:
     """One `plan-lift EXAMPLE --out DIR [flags]` run: its exit code, what it printed, the
-    folder holding its output folder (`folder`), the output folder (`out`) and its plan.json
-    (`plan`)."""
+    folder holding its output folder (`folder`), the output folder (`out`, named as the
+    example: compare labels a plan by its folder's name) and its plan.json (`plan`)."""
 
-    def __init__(self, code: int, printed: str, folder: pathlib.Path):
-        self.code, self.printed, self.folder, self.out = code, printed, folder, folder / "out"
+    def __init__(self, code: int, printed: str, folder: pathlib.Path, out: pathlib.Path):
+        self.code, self.printed, self.folder, self.out = code, printed, folder, out
 
     @property
     def plan(self) -> dict:
@@ -51,11 +51,11 @@ def planned_example(tmp_path_factory):
     def run(example: str, *flags: str) -> ExampleRun:
         key = (example, flags)
         if key not in runs:
-            folder = tmp_path_factory.mktemp(example.replace(".", "-"))
+            folder = tmp_path_factory.mktemp("planned")
             printed = io.StringIO()
             with contextlib.redirect_stdout(printed):
-                code = main([str(EXAMPLES / f"{example}.yaml"), "--out", str(folder / "out"),
+                code = main([str(EXAMPLES / f"{example}.yaml"), "--out", str(folder / example),
                              *flags])
-            runs[key] = ExampleRun(code, printed.getvalue(), folder)
+            runs[key] = ExampleRun(code, printed.getvalue(), folder, folder / example)
         return runs[key]
     return run

@@ -19,10 +19,12 @@ SKIN = np.array([0xE0, 0xB4, 0x8F])
 
 
 @pytest.fixture(scope="module")
-def planned(tmp_path_factory):
-    out = tmp_path_factory.mktemp("anim") / "case-elbow"
-    assert main([str(EXAMPLES / "case-elbow.yaml"), "--out", str(out), "--no-figures"]) == EXIT_OK
-    return out
+def planned(planned_example):
+    """case-elbow's output folder as shipped: the run test_cli's plan-each-example test
+    checks (tests/conftest.py), read here, never written."""
+    run = planned_example("case-elbow")
+    assert run.code == EXIT_OK
+    return run.out
 
 
 def test_animation_is_self_contained(planned):
@@ -88,8 +90,9 @@ def test_view_refuses_a_folder_without_a_plan(tmp_path, capsys):
 
 def test_compare_prints_side_by_side_and_draws(planned, tmp_path, capsys):
     other = tmp_path / "protect-shoulder"
+    # Without its cost curves: compare reads the plan, not them (~3x cheaper).
     assert main([str(EXAMPLES / "case-elbow.yaml"), "--weights", "5,5,1", "--no-figures",
-                 "--out", str(other)]) == EXIT_OK
+                 "--no-curves", "--out", str(other)]) == EXIT_OK
     capsys.readouterr()
     out = tmp_path / "cmp"
     assert main(["compare", str(planned), str(other), "--out", str(out)]) == EXIT_OK

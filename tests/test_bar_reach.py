@@ -88,10 +88,13 @@ def test_the_command_line_refuses_such_a_grip_with_exit_2(tmp_path):
 
 
 def test_a_two_arm_grip_curve_reports_such_points_as_not_posable(asymmetric):
-    """The refused points cost no solve; the other points are solved as before."""
+    """The refused points cost no solve; the other points are solved as before (tried:
+    IPOPT is capped at 100 iterations, the test asks only that 140 % is not refused; with
+    the default 3000 the free plan and the 140 % point both end failed on 40 intervals,
+    measured 2026-12-20, the point's failing solve 54 of the test's 62 s)."""
     from planner.solve.multistart import plan
     settings = PlanSettings(model="B2", inertia="anatomical", starts=1, refine=False,
-                            intervals=40)
+                            intervals=40, max_iterations=100)
     free = plan(asymmetric, settings)
     curve = grip_curve(asymmetric, settings, free, grid=(140, 260))
     solved, refused = curve["points"]
