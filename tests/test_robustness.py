@@ -90,7 +90,11 @@ def _run_json(tmp_path, name):
     result = subprocess.run([sys.executable, "-m", "cli", "examples/case-elbow.yaml", "--json",
                              "--no-figures", "--out", str(tmp_path / name)],
                             cwd=REPO, capture_output=True, text=True, check=True)
-    plan = json.loads(result.stdout)
+    return _comparable(json.loads(result.stdout))
+
+
+def _comparable(plan):
+    """The plan without its timings (which differ run to run)."""
     for key in ("solve_s", "build_s", "model_build_s", "nlp_build_s", "nlp_first_build_s",
                 "model_first_build_s",
                 "time_split_s", "all_starts_solve_s"):
@@ -105,9 +109,12 @@ def _run_json(tmp_path, name):
     return plan
 
 
-def test_same_input_gives_the_same_plan(tmp_path):
-    first, second = _run_json(tmp_path, "one"), _run_json(tmp_path, "two")
-    assert first == second
+def test_same_input_gives_the_same_plan(tmp_path, planned_example):
+    """A fresh process plans case-elbow as this one did (the run the other tests share,
+    tests/conftest.py; its figures change no number): the same plan.json, bit for bit."""
+    run = planned_example("case-elbow")
+    assert run.code == 0
+    assert _run_json(tmp_path, "again") == _comparable(run.plan)
 
 
 # --- fuzzing ----------------------------------------------------------------------
