@@ -21,7 +21,6 @@ a load the planner can plan.
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize
 
 import urdf
 from ..inputs.exercise import Exercise
@@ -80,6 +79,9 @@ def easiest_hold(arm: ArmModel, exercise: Exercise, start_yaw,
             return Hold(arm, _pose(arm, exercise, start_yaw, axes, values))
     if first is None:       # no pose of the grid reaches the chest (start_pose raises why)
         return floor_holds(arm, exercise, start_yaw)
+    # Here, not at the top: only a load the floor cannot hold gets this far, and a torque
+    # plan's start-up imports no scipy.optimize (tests/test_startup.py).
+    from scipy.optimize import minimize
     found = minimize(worst, first, method="Nelder-Mead",
                      bounds=[(low, high) for _, low, high, _ in axes],
                      options={"xatol": POSE_TOL_RAD, "fatol": SHARE_TOL})
