@@ -75,7 +75,11 @@ def chest_line(chest: dict) -> str:
 
 def refinement_line(refinement: dict) -> str:
     r = refinement
-    fine = (f"re-solved on {r['to_intervals']} intervals: {r['fine_status']}, re-simulation "
+    # A first of two steps (planner.solve.refine.MAX_REFINE_STEPS) that did not solve.
+    before = "".join(f"re-solved on {s['intervals']} intervals: {s['status']}, re-simulation "
+                     f"error {s['max_resimulation_error']:.1e}; "
+                     for s in r.get("steps", ())[:-1])
+    fine = before + (f"re-solved on {r['to_intervals']} intervals: {r['fine_status']}, re-simulation "
             f"error {r['fine_max_resimulation_error']:.1e}, solve {r['fine_solve_s']:.1f} s "
             f"(NLP build {r['fine_build_s']:.1f} s)")
     if r["kept"] != "refined":

@@ -58,14 +58,28 @@ def test_a_plan_failing_only_the_resimulation_check_is_refined_and_solved():
 
 
 def test_a_refinement_that_still_fails_keeps_the_coarse_plan_and_says_so():
-    """10 intervals: 0.85; even twice the mesh (1.4e-2) fails, so the answer stays
-    'failed', with both attempts reported."""
-    result = plan(study_subject(), PlanSettings(model="A", intervals=10, refine=True, inertia="study"))
-    assert result.status == "failed" and len(result.time_s) == 11
+    """5 intervals: twice the mesh (10, 0.85) and twice that (20, 1.4e-2, the second and
+    last step) both fail, so the answer stays 'failed', with every attempt reported."""
+    result = plan(study_subject(), PlanSettings(model="A", intervals=5, refine=True, inertia="study"))
+    assert result.status == "failed" and len(result.time_s) == 6
     refinement = result.solver["refinement"]
     assert refinement["kept"] == "original mesh" and refinement["to_intervals"] == 20
+    assert [s["intervals"] for s in refinement["steps"]] == [10, 20]
+    assert all(s["status"] == "failed" for s in refinement["steps"])
     assert refinement["fine_status"] == "failed"
     assert refinement["fine_max_resimulation_error"] > 1e-3
+
+
+def test_a_refinement_that_fails_only_its_resimulation_is_refined_once_more():
+    """10 intervals (0.85): the first step's cap, twice the mesh (20, 1.4e-2), is not
+    enough; the second step, from that plan and its error, solves on 40."""
+    result = plan(study_subject(), PlanSettings(model="A", intervals=10, refine=True, inertia="study"))
+    assert result.status == "solved" and len(result.time_s) == 41
+    refinement = result.solver["refinement"]
+    assert refinement["kept"] == "refined" and refinement["to_intervals"] == 40
+    assert [(s["intervals"], s["status"]) for s in refinement["steps"]] == [
+        (20, "failed"), (40, "solved")]
+    assert refinement["steps"][0]["max_resimulation_error"] > 1e-3 > result.max_resimulation_error
 
 
 def test_cli_refines_by_default_and_not_with_no_refine(tmp_path):
@@ -146,6 +160,37 @@ def test_refinement_is_tried_only_for_a_start_that_would_beat_the_best_solved_on
     fresh = _fake_plan(10.0, "solved")
     assert _refine(None, settings, [fresh, too_weak], fresh, solve(None)) is fresh
     assert not calls
+
+
+
+def test_a_second_refinement_step_starts_from_the_first_and_is_the_last():
+    """The muscle plan of validate's shoulder loads, as fakes: 3.27e-2 on 100 intervals asks
+    for 2.6x, the cap gives 200 (1.21e-3, only its re-simulation fails), and the second
+    step re-solves from that plan on 240; a third is never tried."""
+    coarse = _fake_plan(3.3553, "failed", resimulation_error=3.27e-2)
+    first = _fake_plan(3.3554, "failed", resimulation_error=1.21e-3)
+    second = _fake_plan(3.3554, "failed", resimulation_error=1.05e-3)
+    answers, calls = [first, second], []
+
+    def solve_one(subject, settings, warm):
+        calls.append((settings.intervals, warm))
+        return answers[len(calls) - 1]
+
+    settings = PlanSettings(intervals=100, refine=True, inertia="study")
+    kept = _refine(None, settings, [coarse], coarse, solve_one)
+    assert calls == [(200, coarse), (240, first)]
+    assert kept is coarse and coarse.solver["refinement"]["kept"] == "original mesh"
+    steps = coarse.solver["refinement"]["steps"]
+    assert [s["intervals"] for s in steps] == [200, 240]
+    assert steps[-1]["max_resimulation_error"] == pytest.approx(1.05e-3)
+    # A first step that fails something else (here its collocation): no second step.
+    calls.clear()
+    rough = _fake_plan(3.3554, "failed", resimulation_error=1.21e-3)
+    rough.max_collocation_error = 1e-3
+    answers[0] = rough
+    coarse = _fake_plan(3.3553, "failed", resimulation_error=3.27e-2)
+    _refine(None, settings, [coarse], coarse, solve_one)
+    assert calls == [(200, coarse)]
 
 
 def test_knot_sum_terms_are_rescaled_so_the_mesh_does_not_change_the_problem():

@@ -98,7 +98,11 @@ def _refinement_note(plan) -> str:
     if not tried or tried.get("kept") == "refined":
         return ""
     said = "; ".join(tried.get("fine_warnings", ()))
-    return (f"; re-solved on {tried['to_intervals']} intervals: {tried['fine_status']}, "
+    # Two steps (planner.solve.refine.MAX_REFINE_STEPS): the first one's outcome too.
+    before = "".join(f"; re-solved on {s['intervals']} intervals: {s['status']}, "
+                     f"re-simulation error {s['max_resimulation_error']:.2e}"
+                     for s in tried.get("steps", ())[:-1])
+    return (before + f"; re-solved on {tried['to_intervals']} intervals: {tried['fine_status']}, "
             f"re-simulation error {tried['fine_max_resimulation_error']:.2e}"
             + (f" ({said})" if said else "") + f"; the {tried['from_intervals']}-interval "
             "plan is the one reported")
