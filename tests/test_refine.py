@@ -238,3 +238,16 @@ def test_two_arm_initial_guess_meets_the_dynamics_and_the_bar_balance(scheme):
     values = residual(x.T, u.T, e.T, *[np.atleast_1d(parameters[k]) for k in ocp._parameters])
     for name, value in zip(names, values):
         assert np.abs(np.array(value)).max() < 1e-9, name
+
+
+def test_the_summary_names_a_failed_first_refinement_step():
+    from cli.summary import refinement_line
+    line = refinement_line({
+        "reason": "re-simulation error 3.27e-02 on 100 intervals exceeds 1e-03",
+        "from_intervals": 100, "to_intervals": 240, "fine_status": "solved",
+        "fine_max_resimulation_error": 5.5e-4, "fine_solve_s": 135.7, "fine_build_s": 12.8,
+        "steps": [{"intervals": 200, "status": "failed", "max_resimulation_error": 1.21e-3},
+                  {"intervals": 240, "status": "solved", "max_resimulation_error": 5.5e-4}],
+        "kept": "refined"})
+    assert ("exceeds 1e-03; re-solved on 200 intervals: failed, re-simulation error 1.2e-03; "
+            "re-solved on 240 intervals: solved, re-simulation error 5.5e-04") in line

@@ -231,6 +231,31 @@ def test_a_failed_plans_reason_says_what_its_refinement_gave():
             "(FAKE fine failure); the 40-interval plan is the one reported") in note
 
 
+def test_a_failed_plans_reason_names_both_refinement_steps():
+    """Two refinement steps (planner.solve.refine.MAX_REFINE_STEPS): the first one's
+    outcome is part of the reason too (FAKE numbers)."""
+    fake = _fake(fail_grip=200.0)
+    solve = fake.solve
+
+    def refined_twice_and_failed(subject, settings):
+        plan = solve(subject, settings)
+        if plan.status != "solved":
+            plan.solver["refinement"] = {
+                "from_intervals": 100, "to_intervals": 240, "fine_status": "failed",
+                "fine_max_resimulation_error": 0.0011, "fine_warnings": [],
+                "steps": [{"intervals": 200, "status": "failed",
+                           "max_resimulation_error": 0.00121},
+                          {"intervals": 240, "status": "failed",
+                           "max_resimulation_error": 0.0011}],
+                "kept": "original mesh"}
+        return plan
+    result = validate(_setup(), solve=refined_twice_and_failed, find_max_load=fake.max_load)
+    note = _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
+    assert ("FAKE failure; re-solved on 200 intervals: failed, re-simulation error 1.21e-03; "
+            "re-solved on 240 intervals: failed, re-simulation error 1.10e-03; the "
+            "100-interval plan is the one reported") in note
+
+
 def test_torque_plans_have_no_joint_reactions_or_activations():
     result = _validate(_fake(), "torque")
     rows = _rows(result)
