@@ -211,7 +211,24 @@ def test_a_failed_plan_is_not_computed_with_its_reason():
     assert any(p["status"] == "failed" for p in result["plans"])
 
 
-def test_a_failed_plans_reason_says_what_its_refinement_gave():
+ONE_STEP = ({"from_intervals": 40, "to_intervals": 80, "fine_status": "failed",
+             "fine_max_resimulation_error": 0.03, "fine_warnings": ["FAKE fine failure"],
+             "kept": "original mesh"},
+            "FAKE failure; re-solved on 80 intervals: failed, re-simulation error 3.00e-02 "
+            "(FAKE fine failure); the 40-interval plan is the one reported")
+# Two steps (planner.solve.refine.MAX_REFINE_STEPS): the first one's outcome is named too.
+TWO_STEPS = ({"from_intervals": 100, "to_intervals": 240, "fine_status": "failed",
+              "fine_max_resimulation_error": 0.0011, "fine_warnings": [],
+              "steps": [{"intervals": 200, "status": "failed", "max_resimulation_error": 0.00121},
+                        {"intervals": 240, "status": "failed", "max_resimulation_error": 0.0011}],
+              "kept": "original mesh"},
+             "FAKE failure; re-solved on 200 intervals: failed, re-simulation error 1.21e-03; "
+             "re-solved on 240 intervals: failed, re-simulation error 1.10e-03; the "
+             "100-interval plan is the one reported")
+
+
+@pytest.mark.parametrize("refinement, said", [ONE_STEP, TWO_STEPS], ids=["one step", "two steps"])
+def test_a_failed_plans_reason_says_what_its_refinement_gave(refinement, said):
     """The refinement's outcome (planner.solve.refine's record, FAKE numbers here) is part
     of the measured reason: the coarse plan's warning alone says more intervals may help."""
     fake = _fake(fail_grip=200.0)
@@ -220,40 +237,10 @@ def test_a_failed_plans_reason_says_what_its_refinement_gave():
     def refined_and_failed(subject, settings):
         plan = solve(subject, settings)
         if plan.status != "solved":
-            plan.solver["refinement"] = {
-                "from_intervals": 40, "to_intervals": 80, "fine_status": "failed",
-                "fine_max_resimulation_error": 0.03, "fine_warnings": ["FAKE fine failure"],
-                "kept": "original mesh"}
+            plan.solver["refinement"] = dict(refinement)
         return plan
     result = validate(_setup(), solve=refined_and_failed, find_max_load=fake.max_load)
-    note = _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
-    assert ("FAKE failure; re-solved on 80 intervals: failed, re-simulation error 3.00e-02 "
-            "(FAKE fine failure); the 40-interval plan is the one reported") in note
-
-
-def test_a_failed_plans_reason_names_both_refinement_steps():
-    """Two refinement steps (planner.solve.refine.MAX_REFINE_STEPS): the first one's
-    outcome is part of the reason too (FAKE numbers)."""
-    fake = _fake(fail_grip=200.0)
-    solve = fake.solve
-
-    def refined_twice_and_failed(subject, settings):
-        plan = solve(subject, settings)
-        if plan.status != "solved":
-            plan.solver["refinement"] = {
-                "from_intervals": 100, "to_intervals": 240, "fine_status": "failed",
-                "fine_max_resimulation_error": 0.0011, "fine_warnings": [],
-                "steps": [{"intervals": 200, "status": "failed",
-                           "max_resimulation_error": 0.00121},
-                          {"intervals": 240, "status": "failed",
-                           "max_resimulation_error": 0.0011}],
-                "kept": "original mesh"}
-        return plan
-    result = validate(_setup(), solve=refined_twice_and_failed, find_max_load=fake.max_load)
-    note = _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
-    assert ("FAKE failure; re-solved on 200 intervals: failed, re-simulation error 1.21e-03; "
-            "re-solved on 240 intervals: failed, re-simulation error 1.10e-03; the "
-            "100-interval plan is the one reported") in note
+    assert said in _rows(result)[("shoulder_loads", "gh_shear_wide_vs_narrow")]["note"]
 
 
 def test_torque_plans_have_no_joint_reactions_or_activations():
