@@ -34,6 +34,7 @@ from planner.problems.poses import end_pose, start_for_grip, start_pose
 from planner.validate.conditions import ValidationSetup
 
 SUBJECT = Path(__file__).resolve().parents[1] / "examples" / "loaded.yaml"
+np.set_printoptions(linewidth=220, suppress=True)   # one knot a line
 SHOWN = ("TRIlong", "TRIlat", "TRImed", "BIClong", "BICshort", "BRA", "PECM1", "PECM2",
          "PECM3", "DELT1", "DELT2", "DELT3", "CORB", "SUPSP", "INFSP", "SUBSC")
 
