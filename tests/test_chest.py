@@ -170,6 +170,33 @@ def test_a_grip_at_the_yaw_bound_gets_the_bound():
     assert lower < bound - 0.1      # the other branch's yaw exists: the test would catch it
 
 
+def test_a_grip_scan_is_done_once_per_arm(monkeypatch):
+    """poses keeps each arm's yaw scans (a curve point asked for the same one once per
+    start and once for its guess): asked again, no kinematics run, either branch's yaw is
+    chosen from the same roots as a fresh arm's scan, and a refusal is the same words."""
+    from planner.problems import poses
+    settings = PlanSettings(model="B")
+    subject = read_subject(EXAMPLES / "case-shoulder.yaml")
+    arm, fresh = (ArmModel.build(subject, "B", settings.inertia, settings.exercise)
+                  for _ in range(2))
+    beyond = poses.grip_at_yaw(arm, math.pi / 2, settings.exercise)[1]   # two yaws give it
+    lower = poses.yaw_for_grip(arm, beyond, settings.exercise)
+    with pytest.raises(PlanningError) as refused:
+        poses.yaw_for_grip(arm, 400.0, settings.exercise)
+    want = (poses.yaw_for_grip(fresh, beyond, settings.exercise, near_rad=math.pi / 2),
+            lower)
+    assert want[0] > lower + 0.1            # two branches: near_rad chooses between them
+
+    def no_kinematics(*args, **kwargs):
+        raise AssertionError("the yaw scan ran again")
+    monkeypatch.setattr(poses, "grip_at_yaw", no_kinematics)
+    assert (poses.yaw_for_grip(arm, beyond, settings.exercise, near_rad=math.pi / 2),
+            poses.yaw_for_grip(arm, beyond, None)) == want
+    with pytest.raises(PlanningError) as again:
+        poses.yaw_for_grip(arm, 400.0, settings.exercise)
+    assert str(again.value) == str(refused.value)
+
+
 @pytest.mark.parametrize("example, model", [("case-shoulder", "B"), ("loaded", "C"),
                                             ("asymmetric", "B2")])
 def test_the_hands_highest_point_is_the_closed_forms(example, model):

@@ -122,6 +122,37 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
     yaws: the yaw range is scanned on a grid and each bracket that holds the grip bisected.
     Of these yaws the one nearest `near_rad` is returned (a warm start's yaw: the same
     branch as the plan it continues), else the smallest (the study's rising branch)."""
+    roots = _cached(arm, ("yaw", float(grip_pct), exercise or flat_bench(), lowest),
+                    lambda: _yaw_roots(arm, grip_pct, exercise, lowest))
+    return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
+
+
+# The pose scans' answers per arm (an ArmModel hashes by identity and is immutable), keyed
+# by what the scan depends on: a grip curve point asks for the same (grip, exercise, branch)
+# once per start (the held-pitch start: planner.problems.held_pitch) and once more for its
+# guess, and the free plan's curve re-asks its neighbours' grips (case-shoulder: 26 scans
+# for 13 points, 3.8 s of its 15 s plan, cProfile 2026-12-20). A refusal is kept too (its
+# message), so an unreachable grip is refused as fast the second time. The same inputs give
+# the same floats, so plans are unchanged.
+_SCANS = weakref.WeakKeyDictionary()
+
+
+def _cached(arm: ArmModel, key: tuple, scan):
+    answers = _SCANS.setdefault(arm, {})
+    if key not in answers:
+        try:
+            answers[key] = (scan(), None)
+        except PlanningError as refusal:
+            answers[key] = (None, str(refusal))
+    answer, refusal = answers[key]
+    if refusal is not None:
+        raise PlanningError(refusal)
+    return answer
+
+
+def _yaw_roots(arm: ArmModel, grip_pct: float, exercise: Exercise | None,
+               lowest: bool) -> tuple:
+    """Every start yaw (rad) whose pose has this grip, in the scan's order (yaw_for_grip)."""
     low, high = arm.limits()[0][arm.chain_index(YAW)], arm.limits()[1][arm.chain_index(YAW)]
     yaws = np.linspace(low, high, YAW_SCAN_POINTS)
     grips = [_grip_or_nan(arm, y, exercise, lowest) for y in yaws]
@@ -144,7 +175,7 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
                 "formulation's range)" if grip_pct < narrowest else "")
         raise PlanningError(f"grip {grip_pct:g} % is not reachable by this arm at the start "
                             f"pose: possible {narrowest:.1f}-{widest:.1f} % of biacromial{hint}")
-    return min(roots, key=lambda y: abs(y - near_rad)) if near_rad is not None else roots[0]
+    return tuple(roots)
 
 
 def _grip_or_nan(arm, yaw, exercise, lowest, rotation=None) -> float:
@@ -187,6 +218,12 @@ def start_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = N
     70 deg of external rotation 214-341 % (yaw 0-60 deg). Such an arm is first refused,
     without a scan, a grip wider than its straight arm could be at the chest's height."""
     exercise = exercise or flat_bench()
+    return _cached(arm, ("start", float(grip_pct), exercise, lowest),
+                   lambda: _start_for_grip(arm, grip_pct, exercise, lowest))
+
+
+def _start_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise,
+                    lowest: bool) -> tuple[float, float | None]:
     turns = ROTATION in arm.chain_names and len(arm.layout.hands) == 1
     widest = _widest_grip_pct(arm, exercise) if turns else np.inf
     if grip_pct > widest:
