@@ -61,3 +61,28 @@ def test_the_held_start_finds_the_old_optimum_and_checks_it(average):
     # binds, so the plan is an optimum of the free-pitch problem too.
     assert info["bound_multipliers"][0] == pytest.approx(7.80, abs=0.05)
     assert info["optimum_of_free_pitch"]
+
+
+def test_a_warm_start_gets_the_held_start_only_on_the_top(average):
+    """A warm start (a curve point's neighbour) gets the held start only when its start
+    pitch is on the top of its range (held_pitch.warm_start_on_top): below it the held
+    start is a cold start of a narrower problem."""
+    from types import SimpleNamespace
+    from planner.problems.held_pitch import on_top, warm_start_on_top
+    from planner.problems.kind import arm_model
+    from planner.problems.poses import start_pose
+    settings = PlanSettings(model="B")
+    exercise = settings.exercise
+    arm = arm_model(average, "B", settings.inertia, exercise)
+
+    def plan_starting(pitch):
+        # At 69 deg of yaw: the top (-21.5 deg), or the lowest pitch on the chest (-38.2)
+        q = start_pose(arm, exercise, 1.2, lowest=pitch == "floor")
+        if pitch == "near top":     # IPOPT's bound tolerance: a few 1e-9 rad above
+            q[arm.chain_index("shoulder_pitch")] += 5e-9
+        return SimpleNamespace(q_rad=arm.to_study(q[None, :]))
+
+    assert on_top(arm, exercise, plan_starting("top")) == [True]
+    assert warm_start_on_top(arm, exercise, plan_starting("near top"))
+    assert on_top(arm, exercise, plan_starting("floor")) == [False]
+    assert not warm_start_on_top(arm, exercise, plan_starting("floor"))

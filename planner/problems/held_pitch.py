@@ -19,8 +19,10 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from .formulation import pitch_elbow_pairs
-from .poses import starts_on_chest
+from .poses import start_pitch_range, starts_on_chest
 
 
 class HeldStartPitch:
@@ -61,3 +63,37 @@ def chosen_pitches(arm, settings, x_low, x_high) -> list:
     if not starts_on_chest(arm, settings.exercise):
         return []
     return [j for j, _ in pitch_elbow_pairs(arm) if x_low[0, j] < x_high[0, j]]
+
+
+# How near (rad) its top a start pitch counts as on it. IPOPT leaves a pitch that its top
+# binds within ~1e-8 rad of it (measured on the shipped examples' warm starts: 1.2e-7 to
+# 5.7e-7 deg above); the nearest pitch measured off the top was 0.0545 deg (9.5e-4 rad,
+# average's 110 % curve point), 10x this tolerance.
+ON_TOP_TOL_RAD = 1e-4
+
+
+def on_top(arm, exercise, plan) -> list:
+    """Whether each arm's start pitch of `plan` (a Plan of this arm) is on the top of its
+    chest start range (poses.start_pitch_range), arm by arm."""
+    start = arm.from_study(np.asarray(plan.q_rad)[0])
+    return [abs(start[p] - start_pitch_range(arm, exercise, p, e)[1]) <= ON_TOP_TOL_RAD
+            for p, e in pitch_elbow_pairs(arm)]
+
+
+def warm_start_on_top(arm, exercise, warm) -> bool:
+    """Whether a warm start (a Plan of this arm) has a start pitch on the top of its range:
+    only then does a warm-started plan get the held start beside its free solve
+    (planner.solve.multistart). The held start is there for such a warm start, which
+    IPOPT's barrier start moves off the top (average's curve point at its plan's own grip:
+    45.6176 free, 45.2585 held). From a warm start below the top the held start begins
+    away from its guess (its pitch moved to the top): a cold start of the narrower problem,
+    which the free plan's multi-start holds already. Measured on the shipped one-arm
+    examples (case-elbow, case-shoulder, average, loaded; 2026-12-20): of Model B's 31
+    held starts from a warm start below the top, and of Model C's 4 (loaded's; its other
+    74 warm starts sit on the top), none gave a candidate: each failed, or its multiplier
+    refused it.
+
+    A free solve that stays on the top does not make the held start redundant: case-elbow's
+    Model C flare points at 20 and 10 deg (warm start and free plan on the top) held 39.0910
+    and 39.5204 against the free 39.8969 and 39.6813, two optima on the top."""
+    return any(on_top(arm, exercise, warm))

@@ -12,8 +12,8 @@ import urdf
 from ..inputs.settings import PlanSettings, PlanningError
 from ..model.arm import ArmModel
 from ..inputs.chest import chest_contact
-from ..problems.held_pitch import HeldStartPitch
-from ..problems.kind import solve_once
+from ..problems.held_pitch import HeldStartPitch, warm_start_on_top
+from ..problems.kind import arm_model, solve_once
 from ..problems.one_arm import ONE_ARM
 from ..problems.poses import start_yaw_guesses
 from ..report.plan import Plan
@@ -40,12 +40,17 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
     guesses = _yaw_guesses(settings, yaw_guess_rad)
     calls = [functools.partial(solve_one, subject, settings, warm_start if i == 0 else None, g)
              for i, g in enumerate(guesses)]
-    if (len(guesses) > 1 or warm_start is not None) and holds_a_chosen_start_pitch(settings):
+    if holds_a_chosen_start_pitch(settings) and (
+            len(guesses) > 1 or warm_start is not None
+            and _warm_start_on_top(subject, settings, warm_start)):
         # One more start with the start pitch held on the top of its range, from the
         # study's guess or the warm start: the old optima that the free pitch's starts miss
         # (planner.problems.held_pitch), and a warm start whose pitch is on that top, which
         # IPOPT's barrier start leaves (average's curve point at the free plan's own grip,
-        # 161.58 %, from the free plan itself: 45.6176, not its 45.2585).
+        # 161.58 %, from the free plan itself: 45.6176, not its 45.2585). Not for a warm
+        # start below the top (held_pitch.warm_start_on_top says why): 12 of case-elbow's
+        # 12 warm-started curve points, 6 of case-shoulder's 12, 7 of average's 12 and 6 of
+        # loaded's 11 (Model B).
         guesses.append(yaw_guess_rad if warm_start is not None else None)
         calls.append(functools.partial(solve_once, HeldStartPitch(kind_for(settings, kind)),
                                        subject, settings, warm_start, guesses[-1]))
@@ -78,6 +83,11 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
             best.bound_flags.append(f"starts reached different optima (objectives "
                                     f"{min(spread):.4f}-{max(spread):.4f}); the best is kept")
     return best
+
+
+def _warm_start_on_top(subject, settings: PlanSettings, warm_start) -> bool:
+    arm = arm_model(subject, settings.model, settings.inertia, settings.exercise)
+    return warm_start_on_top(arm, settings.exercise, warm_start)
 
 
 def kind_for(settings: PlanSettings, kind=None):
