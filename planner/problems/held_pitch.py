@@ -88,10 +88,12 @@ def warm_start_on_top(arm, exercise, warm) -> bool:
     45.6176 free, 45.2585 held). From a warm start below the top the held start begins
     away from its guess (its pitch moved to the top): a cold start of the narrower problem,
     which the free plan's multi-start holds already. Measured on the shipped one-arm
-    examples (case-elbow, case-shoulder, average, loaded; 2026-12-20): of Model B's 31
-    held starts from a warm start below the top, and of Model C's 4 (loaded's; its other
-    74 warm starts sit on the top), none gave a candidate: each failed, or its multiplier
-    refused it.
+    examples (2026-12-20, every start logged): of the 50 held starts from a warm start
+    below the top (case-elbow, case-shoulder, average, loaded, loaded-elbow-pain,
+    loaded-shoulder-pain with Model B: 46; loaded with Model C: 4, its other 74 and the
+    other examples' Model C warm starts sit on the top) one gave a candidate, worse than
+    its free solve (loaded-elbow-pain 130 %: 1393.93726 against 1393.93718); the rest
+    failed, or their multipliers refused them.
 
     A free solve that stays on the top does not make the held start redundant: case-elbow's
     Model C flare points at 20 and 10 deg (warm start and free plan on the top) held 39.0910

@@ -49,8 +49,8 @@ def plan(subject, settings: PlanSettings = PlanSettings(), warm_start=None, kind
         # IPOPT's barrier start leaves (average's curve point at the free plan's own grip,
         # 161.58 %, from the free plan itself: 45.6176, not its 45.2585). Not for a warm
         # start below the top (held_pitch.warm_start_on_top says why): 12 of case-elbow's
-        # 12 warm-started curve points, 6 of case-shoulder's 12, 7 of average's 12 and 6 of
-        # loaded's 11 (Model B).
+        # 12 warm-started curve points, 6 of case-shoulder's 12, 7 of average's 12, 6 of
+        # loaded's 11, 9 and 6 of loaded-elbow-pain's and loaded-shoulder-pain's 12 (Model B).
         guesses.append(yaw_guess_rad if warm_start is not None else None)
         calls.append(functools.partial(solve_once, HeldStartPitch(kind_for(settings, kind)),
                                        subject, settings, warm_start, guesses[-1]))
