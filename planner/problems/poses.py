@@ -129,11 +129,11 @@ def yaw_for_grip(arm: ArmModel, grip_pct: float, exercise: Exercise | None = Non
 
 # The pose scans' answers per arm (an ArmModel hashes by identity and is immutable), keyed
 # by what the scan depends on: a grip curve point asks for the same (grip, exercise, branch)
-# once per start (the held-pitch start: planner.problems.held_pitch) and once more for its
-# guess, and the free plan's curve re-asks its neighbours' grips (case-shoulder: 26 scans
-# for 13 points, 3.8 s of its 15 s plan, cProfile 2026-12-20). A refusal is kept too (its
-# message), so an unreachable grip is refused as fast the second time. The same inputs give
-# the same floats, so plans are unchanged.
+# once per start (the held-pitch start: planner.problems.held_pitch), and again where it is
+# re-solved from the study's guess (case-elbow: 24 scans for 12 curve points, 2.95 s of a
+# 16.5 s cProfile, 2026-12-20; the repeated ones were mostly served by _ON_CHEST already).
+# A refusal is kept too (its message), so an unreachable grip is refused as fast the second
+# time. The same inputs give the same floats, so plans are unchanged.
 _SCANS = weakref.WeakKeyDictionary()
 
 
