@@ -17,6 +17,7 @@ import pytest
 
 import planner.validate.run as run_module
 from cli.main import EXIT_BAD_INPUT, EXIT_OK, EXIT_SOLVER_FAILED, main
+from planner.validate.bar_forces import sticking_lateral_pct
 from planner.validate.bar_motion import MOVING_UP_M_S, sticking_period, take_off, vertical_velocity
 from planner.validate.conditions import LOAD_SHARE, ValidationSetup
 from planner.validate.run import NOT_COMPUTED, validate
@@ -132,11 +133,35 @@ class FakePlanner:
                          subject.bar_load_kg, status, self.flip)
 
     def max_load(self, subject, settings, grip=None):
-        self.max_loads.append((settings.exercise.name, grip))
+        two_arms = settings.model == "C2"
+        self.max_loads.append((settings.exercise.name, grip) + (("C2",) if two_arms else ()))
         self.models.append(settings.model)
         kg = self.max_load_kg(grip)
         plan = fake_plan(grip, settings.exercise.name.startswith("incline"), kg)
+        if two_arms:
+            plan.bar = fake_bar(FAKE_LATERAL_PCT[grip], kg)
         return SimpleNamespace(max_load_kg=kg, plan=plan)
+
+
+# TEST INPUTS (% of the vertical push, + outward): each hand's push along the bar over the
+# sticking period of the FAKE two-arm max-loads, inside each band (narrow, medium, wide).
+FAKE_LATERAL_PCT = {100.0: -9.0, 140.0: -1.0, 170.0: 14.0}
+
+
+def fake_bar(pct, kg, knots=None):
+    """FAKE two-arm bar forces: each hand's vertical push varies over the lift; its push
+    along the bar is `pct` % of it within the sticking period of `dip` and three times
+    that outside it, so a number taken over the wrong knots is off."""
+    period = sticking_period(T, _height(dip))
+    first, last = period["knots"] if knots is None else knots
+    vertical = 0.5 * kg * 9.81 * (1.0 + 0.3 * np.sin(3.0 * T))
+    share = np.full(len(T), 3.0 * pct / 100.0)
+    share[first:last + 1] = pct / 100.0
+    forces = np.zeros((len(T), 6))
+    forces[:, 2] = forces[:, 5] = -vertical          # the bar pushes each hand down
+    lateral = (share * vertical).tolist()
+    return {"hand_forces_N": forces.tolist(), "lateral_force_N": {"right": lateral,
+                                                                  "left": lateral}}
 
 
 # TEST INPUTS (kg): the FAKE max-loads by grip (flat and incline alike).
@@ -183,15 +208,20 @@ def test_each_condition_is_planned_once_at_a_share_of_its_reference_max_load():
     # |(0, 10 w, 1)|, w = 2 vs 1, both grips at the same (150 % grip's) bar.
     assert rows[("shoulder_loads", "shoulder_moment_wide_vs_narrow")]["ours"] == pytest.approx(
         math.hypot(20.0, 1.0) / math.hypot(10.0, 1.0) - 1.0)
-    # The lateral force needs two-arm (C2) max-loads, which are not maxima yet: no plan.
-    for check in ("narrow_lateral_pct", "medium_lateral_pct", "wide_lateral_pct"):
+    # The lateral force from two-arm (C2) max-loads at the paper's grips, each over its
+    # plan's sticking period.
+    for check, grip in (("narrow_lateral_pct", 100.0), ("medium_lateral_pct", 140.0),
+                        ("wide_lateral_pct", 170.0)):
         row = rows[("lateral_bar_force", check)]
-        assert row["verdict"] == NOT_COMPUTED and row["ours"] is None
-        assert "C2 max-loads" in row["note"] and "step computation" in row["note"]
-    assert all(settings_model == "C" for settings_model in fake.models)
+        assert row["ours"] == pytest.approx(FAKE_LATERAL_PCT[grip]) and row["verdict"] == AGREES
+        assert "two-arm (C2) max-load" in row["note"] and "sticking period" in row["note"]
+    # Only the lateral force's max-loads are two-arm.
+    assert sorted(m for m in fake.max_loads if len(m) == 3) == [
+        ("flat-bench", g, "C2") for g in (100.0, 140.0, 170.0)]
+    assert fake.models.count("C2") == 3 and set(fake.models) == {"C", "C2"}
     verdicts = {q["quantity"]: q["verdict"] for q in result["quantities"]}
     assert verdicts["shoulder_loads"] == verdicts["emg_trends"] == AGREES
-    assert verdicts["lateral_bar_force"] == NOT_COMPUTED
+    assert verdicts["lateral_bar_force"] == AGREES
     assert "max_load_available" not in result["setup"]
 
 
@@ -242,10 +272,13 @@ def test_torque_plans_have_no_joint_reactions_or_activations():
 def test_with_max_load_the_sub_maximal_bars_are_a_share_of_it():
     fake = _fake()
     result = _validate(fake)
-    # Each max-load once: flat 100/140/150/170 (1RM, sticking, bar path, loads), incline 140.
+    # Each max-load once: flat 100/140/150/170 (1RM, sticking, bar path, loads), incline 140,
+    # and the two-arm ones of the lateral force.
     assert sorted(fake.max_loads) == sorted([("flat-bench", g) for g in (100.0, 140.0, 150.0,
                                                                          170.0)]
-                                            + [("incline-45", 140.0)])
+                                            + [("incline-45", 140.0)]
+                                            + [("flat-bench", g, "C2")
+                                               for g in (100.0, 140.0, 170.0)])
     asked = {(e, g): load for e, g, load in fake.asked}
     assert asked[("flat-bench", 200.0)] == pytest.approx(LOAD_SHARE * 55.0)   # 150 %'s
     assert asked[("flat-bench", 170.0)] == pytest.approx(LOAD_SHARE * 52.0)   # its own
@@ -262,6 +295,47 @@ def test_only_computes_the_asked_quantities():
     rows = _rows(result)
     assert rows[("bar_path_shape", "take_off_angle_deg")]["ours"] is not None
     assert rows[("emg_trends", "triceps_narrow_vs_wide")]["note"].startswith("not asked")
+
+
+def test_lateral_force_is_the_sticking_periods_ratio_of_means():
+    """bar_forces on a FAKE two-arm plan: the ratio of each hand's mean push along the bar
+    to its mean vertical push over the knots of the sticking period (not the mean of the
+    per-knot ratios, not the whole lift); sides and signs kept apart."""
+    plan = fake_plan(170.0, False, 100.0)
+    plan.bar = fake_bar(10.0, 100.0)
+    plan.bar["lateral_force_N"]["left"] = [-f for f in plan.bar["lateral_force_N"]["left"]]
+    found = sticking_lateral_pct(plan)
+    first, last = sticking_period(T, plan.hand_path_m[:, 2])["knots"]
+    assert found["knots"] == (first, last) and last - first > 10
+    assert found["hands"]["right"] == pytest.approx(10.0, rel=1e-12)
+    assert found["hands"]["left"] == pytest.approx(-10.0, rel=1e-12)
+    assert found["value"] == pytest.approx(0.0, abs=1e-12)
+    # Outside the period the share is 3x: over the whole upward phase the number is larger.
+    assert found["upward_phase_pct"]["right"] > 15.0
+    assert found["upward_peak_pct"]["right"] == pytest.approx(30.0)
+
+
+def test_without_a_sticking_period_the_lateral_force_is_not_computed():
+    fake = _fake()
+    max_load = fake.max_load
+
+    def no_dip(subject, settings, grip=None):
+        found = max_load(subject, settings, grip)
+        found.plan.hand_path_m = np.column_stack(
+            [np.zeros((len(T), 2)), _height(lambda t: np.sin(np.pi * t / 2.0))])
+        return found
+    result = validate(_setup("torque"), solve=fake.solve, find_max_load=no_dip,
+                      only=("lateral_bar_force",))
+    row = _rows(result)[("lateral_bar_force", "wide_lateral_pct")]
+    assert row["verdict"] == NOT_COMPUTED and row["ours"] is None
+    assert "no sticking period" in row["note"] and "upward phase" in row["note"]
+
+
+def test_a_muscle_run_has_no_two_arm_max_load_and_says_why():
+    result = validate(_setup("muscle"), solve=None, find_max_load=run_module.solve_max_load,
+                      only=("lateral_bar_force",))
+    row = _rows(result)[("lateral_bar_force", "narrow_lateral_pct")]
+    assert row["verdict"] == NOT_COMPUTED and "torque-driven only" in row["note"]
 
 
 # --- the command line ----------------------------------------------------------------

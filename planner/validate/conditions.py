@@ -26,9 +26,12 @@ class MaxLoadAt:
     solve), and its plan."""
     exercise: str            # a shipped exercise's name
     grip_pct: float          # hand spacing, % of biacromial width (fixed, not free)
+    # None: VALIDATION_MODEL; "C2" for what needs both hands on the bar (the push along it).
+    model: str | None = None
 
     def label(self) -> str:
-        return f"max-load, {self.exercise} at {self.grip_pct:g} % grip"
+        both = "" if self.model is None else f", Model {self.model} (both arms)"
+        return f"max-load, {self.exercise} at {self.grip_pct:g} % grip{both}"
 
 
 @dataclass(frozen=True)
@@ -55,8 +58,8 @@ class ValidationSetup:
     actuation: str = "muscle"
     intervals: int = 100
 
-    def settings(self, exercise: str, grip_pct: float) -> PlanSettings:
+    def settings(self, exercise: str, grip_pct: float, model: str | None = None) -> PlanSettings:
         # The grip is fixed, so the start yaw is no decision and one start suffices.
-        return PlanSettings(model=VALIDATION_MODEL, actuation=self.actuation,
+        return PlanSettings(model=model or VALIDATION_MODEL, actuation=self.actuation,
                             grip=float(grip_pct), starts=1, exercise=builtin(exercise),
                             intervals=self.intervals)

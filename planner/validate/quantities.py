@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .bar_forces import sticking_lateral_pct
 from .bar_motion import sticking_period, take_off
 from .conditions import Condition, MaxLoadAt
 
@@ -22,15 +23,6 @@ EMG_SITES = {"triceps": ("TRIlong", "TRIlat", "TRImed"), "biceps": ("BIClong", "
              "pec_clavicular": ("PECM1",), "pec_sternal": ("PECM2",),
              "ant_delt": ("DELT1",)}
 
-# Measured 2026-12-19 (README, max-load): C2 max-loads on 100 intervals end in IPOPT's
-# 'Error_In_Step_Computation' or at points no joint's strength limits, so they are no
-# maxima yet, and the muscles drive one arm only.
-NO_LATERAL = ("the check averages each hand's push along the bar (bar.lateral_force_N) "
-              "over the sticking period of a two-arm (C2) max-load plan, and C2 max-loads "
-              "on 100 intervals stop short of strength-limited maxima (IPOPT: error in step "
-              "computation; likely cause: the bar's level rows make the equality Jacobian "
-              "nearly singular towards lockout), so they are not used yet; muscle-driven "
-              "max-load is one arm only")
 NO_JOINT_LOADS = "torque plans have no muscle forces, so no glenohumeral reaction"
 NO_ACTIVATIONS = "torque plans have no muscle activations"
 
@@ -105,20 +97,11 @@ def _all_missing(checks, missing) -> Numbers:
     return Numbers(notes={c: str(missing) for c in checks})
 
 
-class NotComputed(Quantity):
-    """A quantity whose plans cannot be trusted yet: none are solved, every check says why."""
-
-    def __init__(self, qid: str, checks: tuple, reason: str):
-        self.id, self.checks, self.reason = qid, checks, reason
-
-    def numbers(self, solved, actuation) -> Numbers:
-        return Numbers(notes={c: self.reason for c in self.checks})
-
-
 class OneRmByGrip(Quantity):
     """The barbell's 1RM ratios from one arm's max-loads (Model C, the whole bar's mass
-    with half of it at the hand): the two-arm (C2) max-loads are not maxima yet
-    (NO_LATERAL's reason)."""
+    with half of it at the hand), as the other quantities' max-loads (the two-arm ones
+    take 10-20 min each on 100 intervals and are used only where both hands are needed:
+    LateralBarForce)."""
     id = "one_rm_by_grip"
     NARROW, MEDIUM, WIDE = (MaxLoadAt(FLAT, g) for g in (100.0, 140.0, 170.0))
     CHECKS = ("wide_over_narrow", "medium_over_narrow")
@@ -297,9 +280,50 @@ class BarPathShape(Quantity):
         return out
 
 
+class LateralBarForce(Quantity):
+    """Each hand's push along the bar, % of its vertical push, over the sticking period
+    of a two-arm (Model C2) max-load plan at the paper's grip (Larsen et al. 2021 measured
+    at 1RM; planner.validate.bar_forces). Torque-driven only: the muscles drive one arm."""
+    id = "lateral_bar_force"
+    MODEL = "C2"
+    CHECKS = {"narrow_lateral_pct": 100.0, "medium_lateral_pct": 140.0,
+              "wide_lateral_pct": 170.0}
+
+    def _at(self, grip) -> MaxLoadAt:
+        return MaxLoadAt(FLAT, grip, self.MODEL)
+
+    def needs(self, actuation):
+        return tuple(self._at(g) for g in self.CHECKS.values())
+
+    def numbers(self, solved, actuation):
+        out = Numbers()
+        for check, grip in self.CHECKS.items():
+            try:
+                result = solved.max_load(self._at(grip))
+            except PlanMissing as missing:
+                out.notes[check] = str(missing)
+                continue
+            found = sticking_lateral_pct(result.plan)
+            out.details[f"{grip:g} %"] = {"max_load_kg": result.max_load_kg, **found}
+            how = (f"the {result.max_load_kg:.1f} kg two-arm (C2) max-load plan, flat bench at "
+                   f"{grip:g} % grip, {actuation} actuation")
+            if found["value"] is None:
+                out.notes[check] = (f"no sticking period (no velocity minimum before lockout) "
+                                    f"on {how}; over its upward phase the push along the bar "
+                                    f"is {found['upward_phase_pct']['mean']:+.1f} % of the "
+                                    f"vertical (not the papers' window)")
+                continue
+            t0, t1 = found["period_s"]
+            hands = found["hands"]
+            out.values[check] = found["value"]
+            out.notes[check] = (f"mean over the sticking period (t {t0:.2f}-{t1:.2f} s) of "
+                                f"{how}: right {hands['right']:+.1f} %, left "
+                                f"{hands['left']:+.1f} % (+ outward)")
+        return out
+
+
 def quantities() -> list:
     """The six quantities in measurements.yaml's order."""
     return [OneRmByGrip(), StickingRegion(),
-            NotComputed("lateral_bar_force", ("wide_lateral_pct", "medium_lateral_pct",
-                                              "narrow_lateral_pct"), NO_LATERAL),
+            LateralBarForce(),
             BarPathShape(), ShoulderLoads(), EmgTrends()]

@@ -46,7 +46,7 @@ class Solved:
         started = time.perf_counter()
         try:
             if isinstance(need, MaxLoadAt):
-                settings = self.setup.settings(need.exercise, need.grip_pct)
+                settings = self.setup.settings(need.exercise, need.grip_pct, need.model)
                 found = find_max_load(self.setup.subject, settings, grip=need.grip_pct)
                 plan, load = found.plan, found.max_load_kg
             else:
