@@ -46,29 +46,12 @@ def _capture() -> None:
 
 
 def gaps_by_component(arm, x, u, w, w_mid, dt, substeps=10) -> np.ndarray:
-    """checks.resimulation_errors' arithmetic, keeping every state component's gap
+    """The plan's own re-simulation (planner.report.checks), every state component's gap
     (intervals x 2 nq)."""
     hand_torque = lambda q, k, s: two_arm._contact_tau(
         arm, q, two_arm._quadratic(w[k], w_mid[k], w[k + 1], s))
-    nq, intervals = arm.nq, np.arange(len(x) - 1)
-    u0, du = u[:-1], u[1:] - u[:-1]
-
-    def rate(states, s):
-        tau = u0 + du * s
-        q, v = states[:, :nq], states[:, nq:]
-        tau = tau + np.array([hand_torque(q[k], k, s) for k in intervals])
-        return np.hstack([v, np.array([arm.forward_dynamics(q[k], v[k], tau[k])
-                                        for k in intervals])])
-
-    h, states = 1.0 / substeps, np.array(x[:-1], float)
-    for i in range(substeps):
-        s = i * h
-        k1 = rate(states, s)
-        k2 = rate(states + 0.5 * h * dt * k1, s + 0.5 * h)
-        k3 = rate(states + 0.5 * h * dt * k2, s + 0.5 * h)
-        k4 = rate(states + h * dt * k3, s + h)
-        states = states + h * dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return np.abs(states - x[1:])
+    return checks.resimulation_errors(arm, x, u, dt, substeps, extra_torque=hand_torque,
+                                      per_component=True)
 
 
 def analyse(c: dict, label: str) -> None:

@@ -42,7 +42,7 @@ def collocation_errors(arm, transcription, x: np.ndarray, u: np.ndarray, dt: flo
 
 def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
                         substeps: int = RESIMULATION_SUBSTEPS, extra_torque=None,
-                        torque_of=None) -> np.ndarray:
+                        torque_of=None, per_component: bool = False) -> np.ndarray:
     """Restart at each knot, integrate the dynamics (Pinocchio ABA, RK4) to the next under
     the linearly interpolated torque the transcription assumes, and return each interval's
     largest gap. (The whole lift cannot be integrated open loop: the arm is an unstable
@@ -50,7 +50,8 @@ def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
     wrenches of two-arm models) at fraction s of interval k. With `torque_of` (as in
     collocation_errors) the controls (activations, reserves) are interpolated and their
     torques evaluated along the re-simulated state: the muscles' forces follow the
-    arm as it really moves."""
+    arm as it really moves. `per_component`: each interval's gap in every state
+    component (intervals x 2 nq) instead of its largest."""
     nq, intervals = arm.nq, np.arange(len(x) - 1)
     u0, du = u[:-1], u[1:] - u[:-1]
 
@@ -76,6 +77,8 @@ def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
         k3 = rate(states + 0.5 * h * dt * k2, s + 0.5 * h)
         k4 = rate(states + h * dt * k3, s + h)
         states = states + h * dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    if per_component:       # a diagnosis: which joint's angle or velocity departs
+        return np.abs(states - x[1:])
     gaps = np.max(np.abs(states - x[1:]), axis=1)
     # A diverged integration (NaN) must fail the check: NaN compares as False against
     # every tolerance, which would read as passed.
