@@ -54,6 +54,53 @@ def gaps_by_component(arm, x, u, w, w_mid, dt, substeps=10) -> np.ndarray:
                                       per_component=True)
 
 
+def fastest_growth(arm, x, u, w) -> np.ndarray:
+    """Per knot: the largest real part (1/s) of the eigenvalues of the arms' dynamics
+    linearised in the state, with the knot's torques and hand forces held (as the
+    re-simulation holds them: the forces are given in time, so J(q)^T w changes with q),
+    by central differences of Pinocchio's ABA. A straight arm under a compressive hand
+    force is an inverted pendulum: its growth rate times the interval says how much a
+    local error is amplified within one interval."""
+    nq, out, modes = arm.nq, [], []
+    for xk, uk, wk in zip(x, u, w):
+        def rate(state):
+            q, v = state[:nq], state[nq:]
+            tau = uk + two_arm._contact_tau(arm, q, wk)
+            return np.concatenate([v, arm.forward_dynamics(q, v, tau)])
+        step = 1e-6
+        A = np.column_stack([(rate(xk + step * e) - rate(xk - step * e)) / (2 * step)
+                             for e in np.eye(2 * nq)])
+        values, vectors = np.linalg.eig(A)
+        i = int(np.argmax(values.real))
+        out.append(values[i].real)
+        modes.append(np.abs(vectors[:nq, i]) / np.abs(vectors[:nq, i]).max())
+    return np.array(out), np.array(modes)
+
+
+def growth_with_the_bar_at_the_hand(arm, subject, load_kg, x, u, w) -> np.ndarray:
+    """The same growth rate for the right arm alone as the one-arm model holds the bar
+    (Model C, half the bar a point mass at the hand, moving with it): per knot, the
+    torques that give the two-arm plan's right-arm acceleration on that model (RNEA),
+    held while the state is perturbed. What the two-arm re-simulation leaves out is
+    exactly that mass: its hand forces are given in time."""
+    import pinocchio as pin
+    from planner.model.arm import ArmModel
+    one = ArmModel.build(replace(subject.side("right"), bar_load_kg=load_kg), "C",
+                         arm.inertia, PlanSettings().exercise)   # the flat bench, as solved
+    cols = [arm.chain_index(f"right_{n}") for n in one.chain_names]
+    nq, n1, data, out = arm.nq, one.nq, one.pin_model.createData(), []
+    for xk, uk, wk in zip(x, u, w):
+        q, v = xk[:nq], xk[nq:]
+        a = arm.forward_dynamics(q, v, uk + two_arm._contact_tau(arm, q, wk))[cols]
+        tau = np.array(pin.rnea(one.pin_model, data, q[cols], v[cols], a))
+        rate = lambda s: np.concatenate([s[n1:], one.forward_dynamics(s[:n1], s[n1:], tau)])
+        xs, step = np.concatenate([q[cols], v[cols]]), 1e-6
+        A = np.column_stack([(rate(xs + step * e) - rate(xs - step * e)) / (2 * step)
+                             for e in np.eye(2 * n1)])
+        out.append(np.linalg.eigvals(A).real.max())
+    return np.array(out)
+
+
 def analyse(c: dict, label: str) -> None:
     arm, x, u, w, w_mid, dt = (c[k] for k in ("arm", "x", "u", "w", "w_mid", "dt"))
     nq = arm.nq
@@ -86,7 +133,21 @@ def analyse(c: dict, label: str) -> None:
         flips = (np.sign(d2[1:]) != np.sign(d2[:-1])).mean(axis=0)
         print(f"  {what}: share of knots where the 2nd difference flips sign, per "
               f"column: " + " ".join(f"{f:.2f}" for f in flips))
-    wm_dev = np.abs(w_mid - 0.5 * (w[:-1] + w[1:])).max(axis=1)
+    growth, modes = fastest_growth(arm, x, u, w)
+    tenth_growth = np.array_split(growth, 10)
+    print(f"  fastest growth rate of the linearised arms (1/s), max per tenth: "
+          + ", ".join(f"{t.max():.0f}" for t in tenth_growth)
+          + f"; times the interval {dt:g} s, at most {growth.max() * dt:.2f} "
+          f"(knot {int(growth.argmax())})")
+    for k in (0, len(x) // 2, len(x) - 1):
+        print(f"  fastest mode at knot {k} ({growth[k]:.0f}/s), joint angles' shares: "
+              + ", ".join(f"{names[j]} {modes[k][j]:.2f}" for j in np.argsort(-modes[k])[:3]))
+    if "subject" in c:
+        held = growth_with_the_bar_at_the_hand(arm, c["subject"], c["load_kg"], x, u, w)
+        print("  the right arm with half the bar as a point mass at its hand (one-arm "
+              "Model C): fastest growth, max per tenth: "
+              + ", ".join(f"{t.max():.0f}" for t in np.array_split(held, 10)) + " 1/s")
+    wm_dev = np.abs(w_mid[:-1] - 0.5 * (w[:-1] + w[1:])).max(axis=1)
     print(f"  |w_mid - knot mean| per interval: median {np.median(wm_dev):.2f} N, max "
           f"{wm_dev.max():.1f} N at interval {int(wm_dev.argmax())}")
 
@@ -103,7 +164,8 @@ def main(argv) -> None:
         arm = ArmModel.build(replace(subject, bar_load_kg=float(saved["load_kg"])), "C2",
                              settings.inertia, settings.exercise)
         analyse({"arm": arm, **{k: saved[k] for k in ("x", "u", "w", "w_mid")},
-                 "dt": float(saved["dt"])}, "saved")
+                 "dt": float(saved["dt"]), "subject": subject,
+                 "load_kg": float(saved["load_kg"])}, "saved")
         return
     started = time.perf_counter()
     plan = solve_once(MAX_LOAD_TWO_ARMS, subject, settings)
@@ -115,7 +177,7 @@ def main(argv) -> None:
     if "save" in options:
         np.savez(options["save"], load_kg=load, dt=CAPTURED["dt"],
                  **{k: CAPTURED[k] for k in ("x", "u", "w", "w_mid")})
-    analyse(dict(CAPTURED), "coarse")
+    analyse(dict(CAPTURED, subject=subject, load_kg=load), "coarse")
     if options.get("refine") == "1":
         fine_n = refined_intervals(settings, plan.max_resimulation_error,
                                    plan.resimulation_tolerance)
