@@ -208,20 +208,14 @@ def test_each_condition_is_planned_once_at_a_share_of_its_reference_max_load():
     # |(0, 10 w, 1)|, w = 2 vs 1, both grips at the same (150 % grip's) bar.
     assert rows[("shoulder_loads", "shoulder_moment_wide_vs_narrow")]["ours"] == pytest.approx(
         math.hypot(20.0, 1.0) / math.hypot(10.0, 1.0) - 1.0)
-    # The lateral force from two-arm (C2) max-loads at the paper's grips, each over its
-    # plan's sticking period.
-    for check, grip in (("narrow_lateral_pct", 100.0), ("medium_lateral_pct", 140.0),
-                        ("wide_lateral_pct", 170.0)):
+    # The push along the bar needs two-arm max-loads, torque-driven only: none asked for.
+    for check in ("narrow_lateral_pct", "medium_lateral_pct", "wide_lateral_pct"):
         row = rows[("lateral_bar_force", check)]
-        assert row["ours"] == pytest.approx(FAKE_LATERAL_PCT[grip]) and row["verdict"] == AGREES
-        assert "two-arm (C2) max-load" in row["note"] and "sticking period" in row["note"]
-    # Only the lateral force's max-loads are two-arm.
-    assert sorted(m for m in fake.max_loads if len(m) == 3) == [
-        ("flat-bench", g, "C2") for g in (100.0, 140.0, 170.0)]
-    assert fake.models.count("C2") == 3 and set(fake.models) == {"C", "C2"}
+        assert row["verdict"] == NOT_COMPUTED and "torque-driven only" in row["note"]
+    assert all(settings_model == "C" for settings_model in fake.models)
     verdicts = {q["quantity"]: q["verdict"] for q in result["quantities"]}
     assert verdicts["shoulder_loads"] == verdicts["emg_trends"] == AGREES
-    assert verdicts["lateral_bar_force"] == AGREES
+    assert verdicts["lateral_bar_force"] == NOT_COMPUTED
     assert "max_load_available" not in result["setup"]
 
 
@@ -272,13 +266,10 @@ def test_torque_plans_have_no_joint_reactions_or_activations():
 def test_with_max_load_the_sub_maximal_bars_are_a_share_of_it():
     fake = _fake()
     result = _validate(fake)
-    # Each max-load once: flat 100/140/150/170 (1RM, sticking, bar path, loads), incline 140,
-    # and the two-arm ones of the lateral force.
+    # Each max-load once: flat 100/140/150/170 (1RM, sticking, bar path, loads), incline 140.
     assert sorted(fake.max_loads) == sorted([("flat-bench", g) for g in (100.0, 140.0, 150.0,
                                                                          170.0)]
-                                            + [("incline-45", 140.0)]
-                                            + [("flat-bench", g, "C2")
-                                               for g in (100.0, 140.0, 170.0)])
+                                            + [("incline-45", 140.0)])
     asked = {(e, g): load for e, g, load in fake.asked}
     assert asked[("flat-bench", 200.0)] == pytest.approx(LOAD_SHARE * 55.0)   # 150 %'s
     assert asked[("flat-bench", 170.0)] == pytest.approx(LOAD_SHARE * 52.0)   # its own
@@ -295,6 +286,24 @@ def test_only_computes_the_asked_quantities():
     rows = _rows(result)
     assert rows[("bar_path_shape", "take_off_angle_deg")]["ours"] is not None
     assert rows[("emg_trends", "triceps_narrow_vs_wide")]["note"].startswith("not asked")
+
+
+def test_torque_lateral_force_rows_come_from_two_arm_max_loads():
+    """Torque actuation: the lateral rows from two-arm (C2) max-loads at the paper's grips,
+    each over its own plan's sticking period; the other quantities keep Model C."""
+    fake = _fake()
+    result = _validate(fake, "torque")
+    rows = _rows(result)
+    for check, grip in (("narrow_lateral_pct", 100.0), ("medium_lateral_pct", 140.0),
+                        ("wide_lateral_pct", 170.0)):
+        row = rows[("lateral_bar_force", check)]
+        assert row["ours"] == pytest.approx(FAKE_LATERAL_PCT[grip]) and row["verdict"] == AGREES
+        assert "two-arm (C2) max-load" in row["note"] and "sticking period" in row["note"]
+    assert sorted(m for m in fake.max_loads if len(m) == 3) == [
+        ("flat-bench", g, "C2") for g in (100.0, 140.0, 170.0)]
+    assert fake.models.count("C2") == 3 and set(fake.models) == {"C", "C2"}
+    assert {q["quantity"]: q["verdict"] for q in result["quantities"]}[
+        "lateral_bar_force"] == AGREES
 
 
 def test_lateral_force_is_the_sticking_periods_ratio_of_means():
@@ -332,10 +341,18 @@ def test_without_a_sticking_period_the_lateral_force_is_not_computed():
 
 
 def test_a_muscle_run_has_no_two_arm_max_load_and_says_why():
-    result = validate(_setup("muscle"), solve=None, find_max_load=run_module.solve_max_load,
-                      only=("lateral_bar_force",))
+    """Not a failed plan (the exit code would say one failed): no two-arm max-load is
+    asked for, and the rows say why."""
+    fake = _fake()
+    result = _validate(fake, "muscle", only=("lateral_bar_force",))
+    assert fake.max_loads == [] and result["plans"] == []
     row = _rows(result)[("lateral_bar_force", "narrow_lateral_pct")]
     assert row["verdict"] == NOT_COMPUTED and "torque-driven only" in row["note"]
+    # The two-arm max-load itself refuses muscles before any solve.
+    from planner.inputs.settings import PlanningError
+    with pytest.raises(PlanningError, match="torque-driven only"):
+        run_module.solve_max_load(read_subject(SUBJECT), _setup().settings(
+            "flat-bench", 100.0, "C2"))
 
 
 # --- the command line ----------------------------------------------------------------
@@ -411,3 +428,37 @@ def test_bar_path_shape_end_to_end_on_a_real_plan():
         assert row["ours"] == pytest.approx(shape[check]) and row["verdict"] in (AGREES, DISAGREES)
     # The bar ends over the shoulder (x = 0 of the plan frame), head-wards of its start.
     assert p.hand_path_m[-1, 0] < p.hand_path_m[0, 0]
+
+
+@pytest.mark.slow
+def test_lateral_force_on_a_real_two_arm_max_load():
+    """bar_forces on a real C2 max-load plan (170 %, 20 intervals, no refinement: cheap,
+    ~1 min; its re-simulation fails on so coarse a mesh, so validate would not use it, but
+    its fields are real): the vertical push read from `hand_forces_N` is the plan's own
+    `vertical_force_N`, the hands together carry the bar's weight plus its acceleration,
+    and the per-hand numbers are the plan's `lateral_force_N` over that push."""
+    from dataclasses import replace
+    from planner.inputs.exercise import GRAVITY_M_S2
+    from planner.validate.bar_forces import lateral_pct, vertical_pushes
+    settings = replace(_setup("torque").settings("flat-bench", 170.0, "C2"), intervals=20,
+                       refine=False)
+    found = run_module.solve_max_load(read_subject(SUBJECT), settings, grip=170.0)
+    p = found.plan
+    assert p.solver["success"] and found.max_load_kg > 20.0
+    vertical = vertical_pushes(p)
+    for side in ("right", "left"):
+        assert np.allclose(vertical[side], p.bar["vertical_force_N"][side], atol=1e-9)
+    # The bar starts and ends at rest, so over the lift the hands carry its weight on
+    # average (time mean by the trapezoid rule; its error on 20 intervals allowed).
+    both = vertical["right"] + vertical["left"]
+    t = np.asarray(p.time_s)
+    mean = np.sum(0.5 * (both[1:] + both[:-1]) * np.diff(t)) / (t[-1] - t[0])
+    assert mean == pytest.approx(found.max_load_kg * GRAVITY_M_S2, rel=2e-2)
+    knots = slice(3, 12)
+    expected = {s: 100 * np.mean(p.bar["lateral_force_N"][s][3:12]) / np.mean(vertical[s][3:12])
+                for s in ("right", "left")}
+    got = lateral_pct(p, knots)
+    assert got["right"] == pytest.approx(expected["right"])
+    assert got["mean"] == pytest.approx(0.5 * (expected["right"] + expected["left"]))
+    found_row = sticking_lateral_pct(p)
+    assert found_row["upward_phase_pct"]["mean"] is not None

@@ -25,6 +25,9 @@ EMG_SITES = {"triceps": ("TRIlong", "TRIlat", "TRImed"), "biceps": ("BIClong", "
 
 NO_JOINT_LOADS = "torque plans have no muscle forces, so no glenohumeral reaction"
 NO_ACTIVATIONS = "torque plans have no muscle activations"
+NO_TWO_ARM_MUSCLES = ("the push along the bar needs both arms on it, and two-arm (C2) "
+                      "max-load is torque-driven only (the muscles drive one arm): see "
+                      "the --actuation torque table")
 
 
 @dataclass
@@ -293,11 +296,16 @@ class LateralBarForce(Quantity):
         return MaxLoadAt(FLAT, grip, self.MODEL)
 
     def needs(self, actuation):
+        if actuation != "torque":
+            return ()
         return tuple(self._at(g) for g in self.CHECKS.values())
 
     def numbers(self, solved, actuation):
         out = Numbers()
         for check, grip in self.CHECKS.items():
+            if actuation != "torque":
+                out.notes[check] = NO_TWO_ARM_MUSCLES
+                continue
             try:
                 result = solved.max_load(self._at(grip))
             except PlanMissing as missing:
