@@ -17,6 +17,7 @@ import pytest
 
 import planner.validate.run as run_module
 from cli.main import EXIT_BAD_INPUT, EXIT_OK, EXIT_SOLVER_FAILED, main
+from planner.validate.bar_forces import sticking_lateral_pct
 from planner.validate.bar_motion import MOVING_UP_M_S, sticking_period, take_off, vertical_velocity
 from planner.validate.conditions import LOAD_SHARE, ValidationSetup
 from planner.validate.run import NOT_COMPUTED, validate
@@ -132,11 +133,35 @@ class FakePlanner:
                          subject.bar_load_kg, status, self.flip)
 
     def max_load(self, subject, settings, grip=None):
-        self.max_loads.append((settings.exercise.name, grip))
+        two_arms = settings.model == "C2"
+        self.max_loads.append((settings.exercise.name, grip) + (("C2",) if two_arms else ()))
         self.models.append(settings.model)
         kg = self.max_load_kg(grip)
         plan = fake_plan(grip, settings.exercise.name.startswith("incline"), kg)
+        if two_arms:
+            plan.bar = fake_bar(FAKE_LATERAL_PCT[grip], kg)
         return SimpleNamespace(max_load_kg=kg, plan=plan)
+
+
+# TEST INPUTS (% of the vertical push, + outward): each hand's push along the bar over the
+# sticking period of the FAKE two-arm max-loads, inside each band (narrow, medium, wide).
+FAKE_LATERAL_PCT = {100.0: -9.0, 140.0: -1.0, 170.0: 14.0}
+
+
+def fake_bar(pct, kg, knots=None):
+    """FAKE two-arm bar forces: each hand's vertical push varies over the lift; its push
+    along the bar is `pct` % of it within the sticking period of `dip` and three times
+    that outside it, so a number taken over the wrong knots is off."""
+    period = sticking_period(T, _height(dip))
+    first, last = period["knots"] if knots is None else knots
+    vertical = 0.5 * kg * 9.81 * (1.0 + 0.3 * np.sin(3.0 * T))
+    share = np.full(len(T), 3.0 * pct / 100.0)
+    share[first:last + 1] = pct / 100.0
+    forces = np.zeros((len(T), 6))
+    forces[:, 2] = forces[:, 5] = -vertical          # the bar pushes each hand down
+    lateral = (share * vertical).tolist()
+    return {"hand_forces_N": forces.tolist(), "lateral_force_N": {"right": lateral,
+                                                                  "left": lateral}}
 
 
 # TEST INPUTS (kg): the FAKE max-loads by grip (flat and incline alike).
@@ -183,11 +208,10 @@ def test_each_condition_is_planned_once_at_a_share_of_its_reference_max_load():
     # |(0, 10 w, 1)|, w = 2 vs 1, both grips at the same (150 % grip's) bar.
     assert rows[("shoulder_loads", "shoulder_moment_wide_vs_narrow")]["ours"] == pytest.approx(
         math.hypot(20.0, 1.0) / math.hypot(10.0, 1.0) - 1.0)
-    # The lateral force needs two-arm (C2) max-loads, which are not maxima yet: no plan.
+    # The push along the bar needs two-arm max-loads, torque-driven only: none asked for.
     for check in ("narrow_lateral_pct", "medium_lateral_pct", "wide_lateral_pct"):
         row = rows[("lateral_bar_force", check)]
-        assert row["verdict"] == NOT_COMPUTED and row["ours"] is None
-        assert "C2 max-loads" in row["note"] and "step computation" in row["note"]
+        assert row["verdict"] == NOT_COMPUTED and "torque-driven only" in row["note"]
     assert all(settings_model == "C" for settings_model in fake.models)
     verdicts = {q["quantity"]: q["verdict"] for q in result["quantities"]}
     assert verdicts["shoulder_loads"] == verdicts["emg_trends"] == AGREES
@@ -276,6 +300,73 @@ def test_only_computes_the_asked_quantities():
     assert rows[("emg_trends", "triceps_narrow_vs_wide")]["note"].startswith("not asked")
 
 
+def test_torque_lateral_force_rows_come_from_two_arm_max_loads():
+    """Torque actuation: the lateral rows from two-arm (C2) max-loads at the paper's grips,
+    each over its own plan's sticking period; the other quantities keep Model C."""
+    fake = _fake()
+    result = _validate(fake, "torque")
+    rows = _rows(result)
+    for check, grip in (("narrow_lateral_pct", 100.0), ("medium_lateral_pct", 140.0),
+                        ("wide_lateral_pct", 170.0)):
+        row = rows[("lateral_bar_force", check)]
+        assert row["ours"] == pytest.approx(FAKE_LATERAL_PCT[grip]) and row["verdict"] == AGREES
+        assert "two-arm (C2) max-load" in row["note"] and "sticking period" in row["note"]
+    assert sorted(m for m in fake.max_loads if len(m) == 3) == [
+        ("flat-bench", g, "C2") for g in (100.0, 140.0, 170.0)]
+    assert fake.models.count("C2") == 3 and set(fake.models) == {"C", "C2"}
+    assert {q["quantity"]: q["verdict"] for q in result["quantities"]}[
+        "lateral_bar_force"] == AGREES
+
+
+def test_lateral_force_is_the_sticking_periods_ratio_of_means():
+    """bar_forces on a FAKE two-arm plan: the ratio of each hand's mean push along the bar
+    to its mean vertical push over the knots of the sticking period (not the mean of the
+    per-knot ratios, not the whole lift); sides and signs kept apart."""
+    plan = fake_plan(170.0, False, 100.0)
+    plan.bar = fake_bar(10.0, 100.0)
+    plan.bar["lateral_force_N"]["left"] = [-f for f in plan.bar["lateral_force_N"]["left"]]
+    found = sticking_lateral_pct(plan)
+    first, last = sticking_period(T, plan.hand_path_m[:, 2])["knots"]
+    assert found["knots"] == (first, last) and last - first > 10
+    assert found["hands"]["right"] == pytest.approx(10.0, rel=1e-12)
+    assert found["hands"]["left"] == pytest.approx(-10.0, rel=1e-12)
+    assert found["value"] == pytest.approx(0.0, abs=1e-12)
+    # Outside the period the share is 3x: over the whole upward phase the number is larger.
+    assert found["upward_phase_pct"]["right"] > 15.0
+    assert found["upward_peak_pct"]["right"] == pytest.approx(30.0)
+
+
+def test_without_a_sticking_period_the_lateral_force_is_not_computed():
+    fake = _fake()
+    max_load = fake.max_load
+
+    def no_dip(subject, settings, grip=None):
+        found = max_load(subject, settings, grip)
+        found.plan.hand_path_m = np.column_stack(
+            [np.zeros((len(T), 2)), _height(lambda t: np.sin(np.pi * t / 2.0))])
+        return found
+    result = validate(_setup("torque"), solve=fake.solve, find_max_load=no_dip,
+                      only=("lateral_bar_force",))
+    row = _rows(result)[("lateral_bar_force", "wide_lateral_pct")]
+    assert row["verdict"] == NOT_COMPUTED and row["ours"] is None
+    assert "no sticking period" in row["note"] and "upward phase" in row["note"]
+
+
+def test_a_muscle_run_has_no_two_arm_max_load_and_says_why():
+    """Not a failed plan (the exit code would say one failed): no two-arm max-load is
+    asked for, and the rows say why."""
+    fake = _fake()
+    result = _validate(fake, "muscle", only=("lateral_bar_force",))
+    assert fake.max_loads == [] and result["plans"] == []
+    row = _rows(result)[("lateral_bar_force", "narrow_lateral_pct")]
+    assert row["verdict"] == NOT_COMPUTED and "torque-driven only" in row["note"]
+    # The two-arm max-load itself refuses muscles before any solve.
+    from planner.inputs.settings import PlanningError
+    with pytest.raises(PlanningError, match="torque-driven only"):
+        run_module.solve_max_load(read_subject(SUBJECT), _setup().settings(
+            "flat-bench", 100.0, "C2"))
+
+
 # --- the command line ----------------------------------------------------------------
 
 @pytest.fixture
@@ -349,3 +440,37 @@ def test_bar_path_shape_end_to_end_on_a_real_plan():
         assert row["ours"] == pytest.approx(shape[check]) and row["verdict"] in (AGREES, DISAGREES)
     # The bar ends over the shoulder (x = 0 of the plan frame), head-wards of its start.
     assert p.hand_path_m[-1, 0] < p.hand_path_m[0, 0]
+
+
+@pytest.mark.slow
+def test_lateral_force_on_a_real_two_arm_max_load():
+    """bar_forces on a real C2 max-load plan (170 %, 20 intervals, no refinement: cheap,
+    ~1 min; its re-simulation fails on so coarse a mesh, so validate would not use it, but
+    its fields are real): the vertical push read from `hand_forces_N` is the plan's own
+    `vertical_force_N`, the hands together carry the bar's weight plus its acceleration,
+    and the per-hand numbers are the plan's `lateral_force_N` over that push."""
+    from dataclasses import replace
+    from planner.inputs.exercise import GRAVITY_M_S2
+    from planner.validate.bar_forces import lateral_pct, vertical_pushes
+    settings = replace(_setup("torque").settings("flat-bench", 170.0, "C2"), intervals=20,
+                       refine=False)
+    found = run_module.solve_max_load(read_subject(SUBJECT), settings, grip=170.0)
+    p = found.plan
+    assert p.solver["success"] and found.max_load_kg > 20.0
+    vertical = vertical_pushes(p)
+    for side in ("right", "left"):
+        assert np.allclose(vertical[side], p.bar["vertical_force_N"][side], atol=1e-9)
+    # The bar starts and ends at rest, so over the lift the hands carry its weight on
+    # average (time mean by the trapezoid rule; its error on 20 intervals allowed).
+    both = vertical["right"] + vertical["left"]
+    t = np.asarray(p.time_s)
+    mean = np.sum(0.5 * (both[1:] + both[:-1]) * np.diff(t)) / (t[-1] - t[0])
+    assert mean == pytest.approx(found.max_load_kg * GRAVITY_M_S2, rel=2e-2)
+    knots = slice(3, 12)
+    expected = {s: 100 * np.mean(p.bar["lateral_force_N"][s][3:12]) / np.mean(vertical[s][3:12])
+                for s in ("right", "left")}
+    got = lateral_pct(p, knots)
+    assert got["right"] == pytest.approx(expected["right"])
+    assert got["mean"] == pytest.approx(0.5 * (expected["right"] + expected["left"]))
+    found_row = sticking_lateral_pct(p)
+    assert found_row["upward_phase_pct"]["mean"] is not None
