@@ -310,6 +310,14 @@ def link_placements_expr(topology, params, q) -> list:
     return _world_placements(topology, joints, q)
 
 
+def joint_placements_expr(topology, params, q) -> list:
+    """(R, p) of every joint's frame in its parent joint's frame (the torso's for a root
+    joint), in chain order: each depends on its own joint angle only."""
+    joints, _, _ = _unpack(params, topology)
+    return [(ca.mtimes(R_placement, _rotation_about(topology.axes[i], q[i])), p)
+            for i, (R_placement, p, _) in enumerate(joints)]
+
+
 def joint_positions_expr(topology, params, q):
     joints, _, _ = _unpack(params, topology)
     return ca.horzcat(*[p for _, p in _world_placements(topology, joints, q)])

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from planner.model.dynamics import Topology, link_placements_expr
+from planner.model.dynamics import Topology, joint_placements_expr, link_placements_expr
 
 
 @dataclass(frozen=True)
@@ -69,6 +69,55 @@ def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, mode
     return ca.horzcat(*columns)
 
 
+def _ancestry(topology: Topology, joint) -> list:
+    """The joints from `joint` up to the root (chain indices; None: the torso)."""
+    out = []
+    while joint is not None:
+        out.append(joint)
+        parent = topology.parents[joint] - 1
+        joint = parent if parent >= 0 else None
+    return out
+
+
+def local_lengths_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q):
+    """Per muscle, the sum of its segments' lengths (m), each segment measured in the frame
+    of its proximal link (the same lengths as lengths_expr of the world points): a segment
+    within one link is then a constant, one across the elbow depends on the elbow angle
+    only, so the derivatives (moment arms, the Hessians) carry no terms that cancel."""
+    local = joint_placements_expr(topology, model, q)
+    chains = {}
+
+    def in_frame(point, joint, frame):
+        # the point (in `joint`'s link) in the frame of its ancestor `frame`
+        path = _ancestry(topology, joint)
+        path = path[:path.index(frame)] if frame is not None else path
+        key = (joint, frame)
+        if key not in chains:
+            R, p = ca.SX.eye(3), ca.SX.zeros(3)
+            for j in reversed(path):                   # from `frame` down to `joint`
+                R_j, p_j = local[j]
+                R, p = ca.mtimes(R, R_j), p + ca.mtimes(R, p_j)
+            chains[key] = (R, p)
+        R, p = chains[key]
+        return p + ca.mtimes(R, point) if path else point
+
+    out, k = [], 0
+    for links in layout.links:
+        total = 0
+        for i in range(len(links) - 1):
+            a, b = joints[links[i]], joints[links[i + 1]]
+            pa, pb = points[3 * (k + i):3 * (k + i) + 3], points[3 * (k + i + 1):3 * (k + i + 1) + 3]
+            if b is not None and (a is None or a in _ancestry(topology, b)):
+                a, b, pa, pb = b, a, pb, pa           # b: the proximal one
+            if b is not None and b not in _ancestry(topology, a):
+                raise ValueError(f"segment between links of two branches: {links}")
+            d = in_frame(pa, a, b) - pb
+            total = total + ca.sqrt(ca.dot(d, d))
+        out.append(total)
+        k += len(links)
+    return ca.vertcat(*out)
+
+
 def lengths_expr(layout: PathLayout, world_points):
     """Per muscle, the sum of its segments' lengths (m)."""
     out, k = [], 0
@@ -97,7 +146,7 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
     model = ca.SX.sym("model", topology.n_parameters)
     paths = ca.SX.sym("paths", 3 * layout.n_points)
     world = world_points_expr(topology, joints, layout, model, paths, q)
-    length = lengths_expr(layout, world)
+    length = local_lengths_expr(topology, joints, layout, model, paths, q)
     jac = ca.jacobian(length, q)
     names = ["q", "model", "paths"]
     return MuscleGeometry(

@@ -150,3 +150,19 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
                          ca.sqrt(at_elbow[1] ** 2 + at_elbow[2] ** 2)],
                         ["reaction_N", "q", "model"], ["force_N", "compression_N", "shear_N"])
     return JointLoads(reactions, elbow, glenoid)
+
+
+def build_activation_reactions(forces: ca.Function, reactions: ca.Function) -> ca.Function:
+    """(a, q, v, acc, model, paths, props, bodies, gravity) -> (shoulder, elbow) reactions
+    (N, torso frame) with no force on the hand: the muscle forces of activations a fed to
+    `reactions`, as one function (one intermediate for planner.ocp.intermediates)."""
+    a, q, v, model, paths, props = (ca.SX.sym(n, forces.size1_in(i))
+                                    for i, n in enumerate(forces.name_in()))
+    acc = ca.SX.sym("acc", reactions.size1_in(3))
+    bodies = ca.SX.sym("bodies", reactions.size1_in(7))
+    gravity = ca.SX.sym("gravity", reactions.size1_in(8))
+    F = forces(a, q, v, model, paths, props)
+    out = reactions(F, q, v, acc, ca.DM.zeros(3), model, paths, bodies, gravity)
+    return ca.Function("muscle_reactions", [a, q, v, acc, model, paths, props, bodies, gravity],
+                       list(out), ["a", "q", "v", "acc", "model", "paths", "props", "bodies",
+                                   "gravity"], ["shoulder_N", "elbow_N"])

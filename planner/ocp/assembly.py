@@ -19,10 +19,12 @@ order they were added.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import Callable
 
 import casadi as ca
 import numpy as np
 
+from . import defects
 from .term import Knot
 
 STRUCTURES = ("inline", "mapped")
@@ -95,29 +97,38 @@ class Piece:
     """A per-knot function mapped over the knots: `function` (zeta, *p) -> outputs, zeta
     the `width` decision variables from knot j on (w[j * block:j * block + width]),
     j = 0..count-1; output i fills the g rows `rows[i]` (its block's first row and
-    width per knot), or, if i is `costs`, holds the `integral` terms' running values."""
+    width per knot), or, if i is `costs`, holds the `integral` terms' running values.
+    `expressions(zeta)`, where given, writes the same outputs afresh on zeta's symbols
+    (for planner.ocp.derivatives' Hessian through intermediates)."""
     function: ca.Function
     width: int
     count: int
     rows: list = field(default_factory=list)      # (start, width) | None, per output
     costs: int | None = None
     starts: tuple | None = None     # the knots j it is mapped over; None: 0..count-1
+    expressions: Callable | None = None
 
     @property
     def knots(self) -> list:
         return list(range(self.count)) if self.starts is None else list(self.starts)
 
 
-def windowed(ocp, f, knots: int) -> ca.Function:
-    """f(x, u, e, [x1, u1, e1,] *p) as a function of one window zeta of w (1 or 2 knots)."""
+def _split(ocp, zeta, knots: int) -> list:
+    """[x, u, e] of each of a window's knots."""
     b, nx, nxu = ocp.block, ocp.nx, ocp.nx + ocp.nu
-    zeta = ca.SX.sym("zeta", b * knots)
     parts = []
     for j in range(knots):
         z = zeta[j * b:(j + 1) * b]
         parts += [z[:nx], z[nx:nxu], z[nxu:]]
+    return parts
+
+
+def windowed(ocp, f, knots: int) -> ca.Function:
+    """f(x, u, e, [x1, u1, e1,] *p) as a function of one window zeta of w (1 or 2 knots)."""
+    zeta = ca.SX.sym("zeta", ocp.block * knots)
     params = list(ocp.parameter_symbols.values())
-    return ca.Function(f.name(), [zeta, *params], f.call([*parts, *params]), {"cse": True})
+    return ca.Function(f.name(), [zeta, *params], f.call([*_split(ocp, zeta, knots), *params]),
+                       {"cse": True})
 
 
 def block_starts(ocp) -> list:
@@ -126,13 +137,30 @@ def block_starts(ocp) -> list:
                                              for b in ocp.constraint_blocks])[:-1]]
 
 
+def _knot_piece(ocp, name, dynamics: bool, with_costs: bool, **fields) -> Piece:
+    """One knot's piece: [its inverse-dynamics residual,] [its `integral` terms' running
+    values]: written once by `outputs`, as the function and as the expressions."""
+    def outputs(zeta):
+        x, u, e = _split(ocp, zeta, 1)
+        out = [defects.knot_residual(ocp, x, u, e)] if dynamics else []
+        if with_costs:
+            knot = knot_of(ocp, x, u, e)
+            out.append(ca.vertcat(*[term.knot_cost.running(ocp, knot, symbols)
+                                    for term, symbols in ocp.knot_costs]))
+        return out
+    zeta = ca.SX.sym("zeta", ocp.block)
+    function = ca.Function(name, [zeta, *ocp.parameter_symbols.values()], outputs(zeta),
+                           {"cse": True})
+    return Piece(function, ocp.block, expressions=outputs, **fields)
+
+
 def pieces(ocp) -> list:
     """The mapped structure's per-knot functions (see Piece)."""
     where = {b.mapped: (start, b.width)
              for b, start in zip(ocp.constraint_blocks, block_starts(ocp))
              if b.mapped is not None}
     knot_f, interval_f = ocp.dynamics_functions()
-    cost_f = knot_cost_function(ocp)
+    has_costs = bool(ocp.knot_costs)
     out = []
     if knot_f is not None:
         out.append(Piece(windowed(ocp, interval_f, 2), 2 * ocp.block, ocp.N,
@@ -140,21 +168,16 @@ def pieces(ocp) -> list:
     # One function per knot for its dynamics and its costs, so that they share what they
     # both compute (the muscle forces), when the costs are on every knot; else the costs
     # are mapped over their own knots only.
-    used = np.flatnonzero(cost_weights(ocp).any(axis=0)) if cost_f is not None else []
-    if cost_f is not None and len(used) < ocp.N + 1:
-        out.append(Piece(windowed(ocp, cost_f, 1), ocp.block, len(used), [None], 0,
-                         tuple(int(k) for k in used)))
-        cost_f = None
-    parts = [f for f in (knot_f, cost_f) if f is not None]
-    if parts:
-        x, u, e = knot_symbols(ocp)
-        params = list(ocp.parameter_symbols.values())
-        both = ca.Function("knot", [x, u, e, *params],
-                           [o for f in parts for o in f.call([x, u, e, *params])])
+    used = np.flatnonzero(cost_weights(ocp).any(axis=0)) if has_costs else []
+    if has_costs and len(used) < ocp.N + 1:
+        out.append(_knot_piece(ocp, "knot_costs", False, True, count=len(used), rows=[None],
+                               costs=0, starts=tuple(int(k) for k in used)))
+        has_costs = False
+    if knot_f is not None or has_costs:
         rows = [where["knot", 0]] if knot_f is not None else []
-        out.insert(0, Piece(windowed(ocp, both, 1), ocp.block, ocp.N + 1,
-                            rows + ([None] if cost_f is not None else []),
-                            len(rows) if cost_f is not None else None))
+        out.insert(0, _knot_piece(ocp, "knot", knot_f is not None, has_costs,
+                                  count=ocp.N + 1, rows=rows + ([None] if has_costs else []),
+                                  costs=len(rows) if has_costs else None))
     return out
 
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from . import defects
+from . import defects, intermediates
 from .assembly import block_starts, cost_weights, map_of, pieces, plain_terms, views, windows
 
 
@@ -131,6 +131,12 @@ def _add_piece(ocp, piece, w, split, lam_f, lam_g, jac, hess, grad):
         jac.add(rows, _window_columns(ocp, piece, c), values)
     if f.name() == "interval_dynamics" and ocp.transcription.uses_midpoint:
         Hl = _midpoint_hessian(ocp, zeta, symbols[0])   # the defect is linear
+    elif piece.expressions is not None:
+        # the same outputs written afresh, through their declared intermediates
+        with intermediates.collecting() as found:
+            lagrangian = sum(ca.dot(weight, o)
+                             for weight, o in zip(symbols, piece.expressions(zeta)))
+        Hl = intermediates.chain_hessian(lagrangian, zeta, found)
     else:
         Hl = ca.triu(ca.hessian(lagrangian, zeta)[0])
     if not Hl.nnz():
@@ -168,8 +174,9 @@ def _midpoint_hessian(ocp, zeta, lam):
                            ocp.transcription.midpoint_control(u0, u1),
                            e0[ocp.extra_rows("w", midpoint=True)])
     y = ca.SX.sym("y", y_of_zeta.numel())
-    r = defects.residual(ocp, y[:n], y[n:2 * n], y[2 * n:3 * n], y[3 * n:3 * n + ocp.nu],
-                         y[3 * n + ocp.nu:])
-    H_y = ca.hessian(ca.dot(lam, r), y)[0]
+    with intermediates.collecting() as found:     # and through the muscles' torques
+        r = defects.residual(ocp, y[:n], y[n:2 * n], y[2 * n:3 * n],
+                             y[3 * n:3 * n + ocp.nu], y[3 * n + ocp.nu:])
+    H_y = intermediates.chain_hessian(ca.dot(lam, r), y, found, upper=False)
     J = ca.jacobian(y_of_zeta, zeta)
     return ca.triu(ca.substitute(ca.mtimes(J.T, ca.mtimes(H_y, J)), y, y_of_zeta))

@@ -16,6 +16,7 @@ import casadi as ca
 import numpy as np
 
 from ..ocp import terms
+from ..ocp.intermediates import through
 from ..ocp.term import Parameter, cost, integral
 from .formulation import FORMULATION_INTERVALS
 from ..validation import constant
@@ -113,8 +114,12 @@ class MuscleActuation:
 
     def torques(self, q, v, u, p):
         a, reserve = u[:self.n_muscles], u[self.n_muscles:self.steps_from]
-        return self.functions.forces.torques(a, q, v, reserve, p["model"], p["muscle_paths"],
-                                             p["muscle_props"])
+        # one intermediate of the knot's Hessian (planner.ocp.intermediates); the reserve
+        # enters linearly, so it stays outside
+        tau, = through(self.functions.forces.torques,
+                       [a, q, v, ca.DM.zeros(self.nq), p["model"], p["muscle_paths"],
+                        p["muscle_props"]])
+        return tau + reserve
 
 
 def _weight(name):
@@ -146,11 +151,11 @@ def knot_loads(ocp, p, functions, n_muscles: int, knot) -> dict:
     glenohumeral reaction's norm, its compression and limit-scaled shear, and the elbow
     reaction's norm (N)."""
     q, v, a, u = knot.q, knot.v, knot.a, knot.u
-    forces = functions.forces.forces(u[:n_muscles], q, v, ocp.model, p["muscle_paths"],
-                                     p["muscle_props"])
-    shoulder, elbow = functions.loads.reactions(
-        forces, q, v, a, ca.DM.zeros(3), ocp.model, p["muscle_paths"], p["muscle_bodies"],
-        p["muscle_gravity"])
+    # one intermediate of the knot's Hessian (planner.ocp.intermediates): the six
+    # reaction components, through which the load terms depend on the knot
+    shoulder, elbow = through(functions.activation_reactions,
+                              [u[:n_muscles], q, v, a, ocp.model, p["muscle_paths"],
+                               p["muscle_props"], p["muscle_bodies"], p["muscle_gravity"]])
     compression, _, _, _, limit_shear = functions.loads.glenoid(
         shoulder, ca.reshape(p["glenoid_frame"], 3, 3), p["glenoid_limits"])
     return {"shoulder": ca.norm_2(shoulder), "compression": compression,

@@ -1,0 +1,91 @@
+"""Second derivatives through declared intermediates (issue 14 part 9): the chain rule
+
+    d2/dz2 phi(z, Y(z)) = Phi_zz + Phi_zy J + J^T Phi_yz + J^T Phi_yy J
+                          + d2/dz2 (c . Y(z)),   J = dY/dz,  c = dphi/dy held fixed,
+
+for a piece whose expression depends on its variables z through a few heavy quantities
+y = Y(z) (the muscles' joint torques and joint reactions: 10 numbers made of ~7k
+operations). CasADi's own SX Hessian of the flat expression pushes every Hessian direction
+through the whole graph; here the outer part phi (few operations, many directions) and
+the inner part (many operations, but one scalar c . Y) are differentiated apart, which
+measured 2-3x fewer instructions on the muscle-driven knot (README, Speed).
+
+A piece's writer marks such a quantity with `through(function, args)`: ordinarily the
+function's outputs on the arguments, exactly as `function.call(args)`; inside
+`collecting()` (planner.ocp.derivatives, when it writes a Hessian) a fresh symbol per
+output, with its definition recorded, so that the expression the piece writes is phi(z, y).
+"""
+from __future__ import annotations
+
+import contextlib
+
+import casadi as ca
+
+_collectors: list = []
+
+
+class Collected:
+    """The intermediates declared while collecting: their symbols and definitions (SX,
+    dense, one column each), in declaration order; one entry per distinct call."""
+
+    def __init__(self):
+        self.symbols, self.definitions, self._seen = [], [], {}
+
+    def __bool__(self) -> bool:
+        return bool(self.symbols)
+
+    def stand_in(self, function: ca.Function, args: list) -> list:
+        # The same function on the same argument expressions is the same intermediate (the
+        # load terms of one knot each ask for its reactions).
+        key = (function.name(), tuple(str(a) for a in args))
+        if key not in self._seen:
+            outputs = function.call(args)
+            symbols = [ca.SX.sym(f"{function.name()}_{i}", o.size1(), o.size2())
+                       for i, o in enumerate(outputs)]
+            self.symbols += [ca.vec(s) for s in symbols]
+            self.definitions += [ca.vec(ca.densify(o)) for o in outputs]
+            self._seen[key] = symbols
+        return list(self._seen[key])
+
+    def vectors(self) -> tuple:
+        """(y, Y(z)): every symbol and every definition stacked, dense."""
+        y = ca.vertcat(*self.symbols)
+        return y, ca.vertcat(*self.definitions)
+
+
+def through(function: ca.Function, args: list) -> list:
+    """function.call(args), or stand-in symbols for its outputs while collecting."""
+    if _collectors:
+        return _collectors[-1].stand_in(function, args)
+    return function.call(args)
+
+
+@contextlib.contextmanager
+def collecting():
+    """Within: `through` returns stand-in symbols, recorded in the Collected yielded."""
+    found = Collected()
+    _collectors.append(found)
+    try:
+        yield found
+    finally:
+        _collectors.pop()
+
+
+def chain_hessian(phi, z, found: Collected, upper: bool = True):
+    """Hessian in z (symbols) of phi(z, y) at y = Y(z), by the chain rule of the module
+    (its upper triangle if `upper`); the plain SX Hessian when nothing was collected."""
+    if not found:
+        H = ca.hessian(phi, z)[0]
+        return ca.triu(H) if upper else H
+    y, Y = found.vectors()
+    n = z.numel()
+    H = ca.hessian(phi, ca.vertcat(z, y))[0]
+    H_zz, H_zy, H_yy = H[:n, :n], H[:n, n:], H[n:, n:]
+    J = ca.jacobian(Y, z)
+    weights = ca.SX.sym("c", y.numel())
+    inner = ca.substitute(ca.hessian(ca.dot(weights, Y), z)[0], weights,
+                          ca.gradient(phi, y))
+    cross = ca.mtimes(H_zy, J)
+    total = H_zz + cross + cross.T + ca.mtimes(J.T, ca.mtimes(H_yy, J)) + inner
+    total = ca.substitute(total, y, Y)
+    return ca.triu(total) if upper else total
