@@ -129,16 +129,7 @@ def _add_piece(ocp, piece, w, split, lam_f, lam_g, jac, hess, grad):
         r, c = Jl.sparsity().get_triplet()
         rows = start + np.arange(piece.count)[:, None] * width + np.asarray(r)[None, :]
         jac.add(rows, _window_columns(ocp, piece, c), values)
-    if f.name() == "interval_dynamics" and ocp.transcription.uses_midpoint:
-        Hl = _midpoint_hessian(ocp, zeta, symbols[0])   # the defect is linear
-    elif piece.expressions is not None:
-        # the same outputs written afresh, through their declared intermediates
-        with intermediates.collecting() as found:
-            lagrangian = sum(ca.dot(weight, o)
-                             for weight, o in zip(symbols, piece.expressions(zeta)))
-        Hl = intermediates.chain_hessian(lagrangian, zeta, found)
-    else:
-        Hl = ca.triu(ca.hessian(lagrangian, zeta)[0])
+    Hl = piece_hessian(ocp, piece, zeta, symbols, lagrangian)
     if not Hl.nnz():
         return
     hf = ca.Function(f.name() + "_hess", [zeta, *symbols, *params], [_nonzeros(Hl)],
@@ -147,6 +138,22 @@ def _add_piece(ocp, piece, w, split, lam_f, lam_g, jac, hess, grad):
                     list(range(1 + len(symbols), hf.n_in())), [])(Z, *multipliers, *split)
     r, c = Hl.sparsity().get_triplet()
     hess.add(_window_columns(ocp, piece, r), _window_columns(ocp, piece, c), values)
+
+
+def piece_hessian(ocp, piece, zeta, symbols, lagrangian):
+    """triu Hessian in zeta of a piece's Lagrangian (its outputs dotted with `symbols`):
+    the midpoint's by its own chain rule, the others' through their outputs' declared
+    intermediates (planner.ocp.intermediates; CasADi's plain SX Hessian if none)."""
+    if piece.function.name() == "interval_dynamics" and ocp.transcription.uses_midpoint:
+        return _midpoint_hessian(ocp, zeta, symbols[0])   # the defect is linear
+    found = None
+    if piece.expressions is not None:
+        # the same outputs written afresh, through their declared intermediates
+        with intermediates.collecting() as found:
+            outer = sum(ca.dot(weight, o) for weight, o in zip(symbols, piece.expressions(zeta)))
+    if not found:       # none declared: the plain Hessian, as before
+        return ca.triu(ca.hessian(lagrangian, zeta)[0])
+    return intermediates.chain_hessian(outer, zeta, found)
 
 
 def _add_cost_gradient(ocp, piece, zeta, params, weight, o, weights, Z, split, grad):

@@ -19,7 +19,7 @@ from scipy.optimize import lsq_linear
 from ..inputs.settings import PlanningError, PlanSettings
 from ..model.arm import ArmModel
 from ..muscles.arm import MuscleArm
-from ..ocp import assembly, defects, derivatives, solver_cache
+from ..ocp import assembly, defects, derivatives, intermediates, solver_cache
 from ..ocp.problem import OptimalControlProblem
 from ..report.joint_loads import joint_loads
 from ..report.muscle_strength import muscle_sticking
@@ -125,7 +125,8 @@ def muscle_nlp_key(dynamics, actuation, intervals: int, scheme: str, max_iterati
              actuation.n_muscles, actuation.n_paths, actuation.n_props,
              muscle_terms.EFFORT_EXPONENT, expressions.hexdigest())
     builders = (bench_terms.one_arm_terms, muscle_terms.effort_terms, activation_rate,
-                assembly.assemble, defects.residual, derivatives.structured_derivatives)
+                assembly.assemble, defects.residual, derivatives.structured_derivatives,
+                intermediates.chain_hessian)
     if still_start:     # (the ordinary plans' key stays as it was)
         shape, builders = shape + ("still start",), builders + (still_at_start,)
     return solver_cache.problem_key(shape, builders=builders)
