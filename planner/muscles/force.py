@@ -51,6 +51,8 @@ class MuscleForces:
     forces: ca.Function     # (a, q, v, model, paths, props) -> F (n_muscles, N)
     fibres: ca.Function     # (q, v, model, paths, props) -> (l_norm, v_norm), dimensionless
     torques: ca.Function    # (a, q, v, reserve, model, paths, props) -> tau (nq, N·m)
+    # (a, l (m), dl/dt (m/s), props) -> F (n_muscles, N): `forces` after the path geometry
+    of_lengths: ca.Function = None
 
 
 def build_forces(geometry: MuscleGeometry, nq: int, n_model: int) -> MuscleForces:
@@ -65,6 +67,10 @@ def build_forces(geometry: MuscleGeometry, nq: int, n_model: int) -> MuscleForce
     l_mt = geometry.lengths(q, model, paths)
     v_mt = geometry.velocities(q, v, model, paths)
     force = hill_force_expr(a, l_mt, v_mt, fmax, lopt, lts, pen, vmax)
+    l_s, v_s = ca.SX.sym("l", n), ca.SX.sym("ldot", n)
+    of_lengths = ca.Function("muscle_forces_of_lengths", [a, l_s, v_s, props],
+                             [hill_force_expr(a, l_s, v_s, fmax, lopt, lts, pen, vmax)],
+                             ["a", "l_m", "ldot_m_s", "props"], ["F_N"])
     l_norm, v_fibre, _ = fibre_state_expr(l_mt, v_mt, lopt, lts, pen)
     tau = joint_torques_expr(geometry.moment_arms(q, model, paths), force, reserve)
     return MuscleForces(
@@ -74,4 +80,5 @@ def build_forces(geometry: MuscleGeometry, nq: int, n_model: int) -> MuscleForce
                     [l_norm, v_fibre / (vmax * lopt)],
                     ["q", "v", "model", "paths", "props"], ["l_norm", "v_norm"]),
         ca.Function("muscle_torques", [a, q, v, reserve, model, paths, props], [tau],
-                    ["a", "q", "v", "reserve_Nm", "model", "paths", "props"], ["tau_Nm"]))
+                    ["a", "q", "v", "reserve_Nm", "model", "paths", "props"], ["tau_Nm"]),
+        of_lengths)

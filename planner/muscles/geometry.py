@@ -139,6 +139,7 @@ class MuscleGeometry:
     lengths: ca.Function       # (q, model, paths) -> l (n_muscles, m)
     velocities: ca.Function    # (q, v, model, paths) -> dl/dt (n_muscles, m/s)
     moment_arms: ca.Function   # (q, model, paths) -> R = -dl/dq (n_muscles x nq, m)
+    shape: ca.Function = None  # (q, model, paths) -> (l, R): lengths and moment arms at once
 
 
 def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> MuscleGeometry:
@@ -155,4 +156,5 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
         ca.Function("muscle_lengths", [q, model, paths], [length], names, ["l_m"]),
         ca.Function("muscle_velocities", [q, v, model, paths], [ca.mtimes(jac, v)],
                     ["q", "v", "model", "paths"], ["ldot_m_s"]),
-        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]))
+        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]),
+        ca.Function("muscle_shape", [q, model, paths], [length, -jac], names, ["l_m", "r_m"]))

@@ -25,8 +25,9 @@ _collectors: list = []
 
 
 class Collected:
-    """The intermediates declared while collecting: their symbols and definitions (SX,
-    dense, one column each), in declaration order; one entry per distinct call."""
+    """The intermediates declared while collecting: their symbols and definitions (SX
+    columns of the outputs' structural nonzeros), in declaration order; one entry per
+    distinct call."""
 
     def __init__(self):
         self.symbols, self.definitions, self._seen = [], [], {}
@@ -40,10 +41,12 @@ class Collected:
         key = (function.name(), tuple(str(a) for a in args))
         if key not in self._seen:
             outputs = function.call(args)
-            symbols = [ca.SX.sym(f"{function.name()}_{i}", o.size1(), o.size2())
+            # one symbol per structural nonzero (a moment arm of a joint the muscle does
+            # not cross stays a structural zero, and so do the Hessian entries it spares)
+            symbols = [ca.SX.sym(f"{function.name()}_{i}", o.sparsity())
                        for i, o in enumerate(outputs)]
-            self.symbols += [ca.vec(s) for s in symbols]
-            self.definitions += [ca.vec(ca.densify(o)) for o in outputs]
+            self.symbols += [s.nz[:] for s in symbols]
+            self.definitions += [o.nz[:] for o in outputs]
             self._seen[key] = symbols
         return list(self._seen[key])
 
@@ -82,9 +85,13 @@ def chain_hessian(phi, z, found: Collected, upper: bool = True):
     H = ca.hessian(phi, ca.vertcat(z, y))[0]
     H_zz, H_zy, H_yy = H[:n, :n], H[:n, n:], H[n:, n:]
     J = ca.jacobian(Y, z)
-    weights = ca.SX.sym("c", y.numel())
-    inner = ca.substitute(ca.hessian(ca.dot(weights, Y), z)[0], weights,
-                          ca.gradient(phi, y))
+    # only the intermediates phi uses (the elbow's reaction when only the shoulder's load
+    # is costed is not): the others' second derivatives are structurally absent
+    c = ca.sparsify(ca.gradient(phi, y))
+    used = sorted(set(c.sparsity().get_triplet()[0]))
+    weights = ca.SX.sym("c", len(used))
+    inner = ca.substitute(ca.hessian(ca.dot(weights, Y[used]), z)[0], weights,
+                          ca.densify(c)[used])
     cross = ca.mtimes(H_zy, J)
     total = H_zz + cross + cross.T + ca.mtimes(J.T, ca.mtimes(H_yy, J)) + inner
     total = ca.substitute(total, y, Y)

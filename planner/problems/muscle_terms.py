@@ -16,6 +16,7 @@ import casadi as ca
 import numpy as np
 
 from ..ocp import terms
+from ..muscles.force import joint_torques_expr
 from ..ocp.intermediates import through
 from ..ocp.term import Parameter, cost, integral
 from .formulation import FORMULATION_INTERVALS
@@ -114,12 +115,14 @@ class MuscleActuation:
 
     def torques(self, q, v, u, p):
         a, reserve = u[:self.n_muscles], u[self.n_muscles:self.steps_from]
-        # one intermediate of the knot's Hessian (planner.ocp.intermediates); the reserve
-        # enters linearly, so it stays outside
-        tau, = through(self.functions.forces.torques,
-                       [a, q, v, ca.DM.zeros(self.nq), p["model"], p["muscle_paths"],
-                        p["muscle_props"]])
-        return tau + reserve
+        # R^T F(a, l, -R v) + reserve, as forces.torques, with the path geometry (lengths
+        # and moment arms: functions of q alone) an intermediate of the Hessians
+        # (planner.ocp.intermediates)
+        lengths, arms = through(self.functions.geometry.shape,
+                                [q, p["model"], p["muscle_paths"]])
+        forces = self.functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v),
+                                                  p["muscle_props"])
+        return joint_torques_expr(arms, forces, reserve)
 
 
 def _weight(name):
