@@ -19,12 +19,20 @@ def _inner():
                                          ca.cos(x[1] + x[2])])
 
 
+def _writer(x, k):
+    # an intermediate written in Python on intermediates of its own (the next level)
+    y, s = intermediates.through(_inner(), [x, k])
+    return [y * s, ca.sin(y[0]) + x[2] ** 2]
+
+
 def _outer(z, k):
     # phi(z, Y(z)): z enters both directly and through the intermediates; the same call
     # twice is one intermediate
     y, s = intermediates.through(_inner(), [z[:3], k])
     y2, _ = intermediates.through(_inner(), [z[:3], k])
-    return y[0] ** 2 * z[3] + ca.sin(y[1] * s) + z[0] * z[3] ** 3 + y2[0] * y[1]
+    w1, w2 = intermediates.through(_writer, [z[:3], k], "writer")
+    return (y[0] ** 2 * z[3] + ca.sin(y[1] * s) + z[0] * z[3] ** 3 + y2[0] * y[1]
+            + w1[0] * w2 * z[3] + ca.cos(w1[1]) * z[1])
 
 
 def test_chain_rule_is_casadis_own_hessian():
@@ -32,7 +40,8 @@ def test_chain_rule_is_casadis_own_hessian():
     flat = ca.hessian(_outer(z, k), z)[0]
     with intermediates.collecting() as found:
         phi = _outer(z, k)
-    assert len(found.symbols) == 2          # y and s, once
+    assert len(found.symbols) == 4          # y and s once, the writer's two
+    assert len(found.inner.symbols) == 2    # the writer's own y and s
     chained = intermediates.chain_hessian(phi, z, found, upper=False)
     f = ca.Function("h", [z, k], [ca.densify(flat), ca.densify(chained)])
     rng = np.random.default_rng(3)

@@ -25,8 +25,7 @@ from .catalogue import MuscleSet, load_muscles
 from .force import PROPERTIES, MuscleForces, build_forces
 from .geometry import MuscleGeometry, PathLayout, build_geometry, link_joints, path_layout, \
     path_parameters
-from .loads import JointLoads, body_parameters, build_activation_reactions, build_loads, \
-    glenoid_limits
+from .loads import JointLoads, body_parameters, build_loads, glenoid_limits
 
 SHOULDER_JOINT = "shoulder_pitch"     # the first joint at the glenohumeral centre
 ELBOW_JOINT = "elbow"
@@ -65,8 +64,6 @@ class MuscleFunctions:
     geometry: MuscleGeometry
     forces: MuscleForces
     loads: JointLoads
-    # (a, q, v, acc, model, paths, props, bodies, gravity) -> (shoulder, elbow) reactions
-    activation_reactions: object = None
 
 
 @functools.lru_cache(maxsize=None)
@@ -75,10 +72,8 @@ def functions_for(topology: Topology, joints: tuple, layout: PathLayout,
     """The CasADi functions, built once per skeleton topology and muscle layout."""
     joint_of = dict(joints)
     geometry = build_geometry(topology, joint_of, layout)
-    forces = build_forces(geometry, topology.nq, topology.n_parameters)
-    loads = build_loads(geometry, topology, joint_of, shoulder, elbow)
-    return MuscleFunctions(geometry, forces, loads,
-                           build_activation_reactions(forces.forces, loads.reactions))
+    return MuscleFunctions(geometry, build_forces(geometry, topology.nq, topology.n_parameters),
+                           build_loads(geometry, topology, joint_of, shoulder, elbow))
 
 
 @dataclass(frozen=True, eq=False)

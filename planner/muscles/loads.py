@@ -62,10 +62,10 @@ def _subtree(topology: Topology, root: int) -> set:
     return out
 
 
-def _muscle_force_on(layout, joints, subtree, world, forces):
-    """Sum of the muscle forces that act on the bodies of `subtree` (torso frame)."""
-    total = ca.SX.zeros(3)
-    k = 0
+def _pulls(layout, joints, subtree, world) -> tuple:
+    """(muscle of each, 3 x k directions): every path segment crossing into `subtree`,
+    with the unit vector along which its tension pulls the distal side (torso frame)."""
+    muscles, columns, k = [], [], 0
     for m, links in enumerate(layout.links):
         inside = [joints[link] is not None and joints[link] in subtree for link in links]
         for i in range(len(links) - 1):
@@ -73,9 +73,17 @@ def _muscle_force_on(layout, joints, subtree, world, forces):
                 continue
             distal, proximal = (k + i, k + i + 1) if inside[i] else (k + i + 1, k + i)
             d = world[:, proximal] - world[:, distal]
-            total = total + forces[m] * d / ca.sqrt(ca.dot(d, d))
+            muscles.append(m)
+            columns.append(d / ca.sqrt(ca.dot(d, d)))
         k += len(links)
-    return total
+    return tuple(muscles), ca.horzcat(*columns) if columns else ca.SX(3, 0)
+
+
+def reaction_exprs(pulled, pulls, inertial, forces, hand) -> list:
+    """Per joint (shoulder, elbow): sum m (a_com - g) of its distal bodies, minus the hand
+    force and the pulls of the muscle forces on them (the module's Newton's law)."""
+    return [inertial[i] - hand - ca.mtimes(pulls[i], forces[list(pulled[i])])
+            for i in range(len(pulled))]
 
 
 def _inertial_force(topology, subtree, model, bodies, gravity, q, v, a):
@@ -110,6 +118,12 @@ class JointLoads:
     # zero compression: an OCP constraint is better written smooth, limit_shear_N^2 <=
     # compression_N^2 with compression_N >= 0.
     glenoid: ca.Function
+    # (q, model, paths) -> per joint, 3 x k unit vectors: the crossing segments' pulls on
+    # the distal side (torso frame); `pulled`: per joint, the muscle of each column
+    pulls: ca.Function = None
+    pulled: tuple = ()
+    # (q, v, a, model, bodies, gravity) -> per joint, sum m (a_com - g) of its distal bodies
+    inertial: ca.Function = None
 
 
 def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
@@ -122,14 +136,19 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
     paths = ca.SX.sym("paths", 3 * layout.n_points)
     bodies, gravity = ca.SX.sym("bodies", 4 * nq), ca.SX.sym("gravity", 3)
     world = geometry.points(q, model, paths)
-    out = []
-    for root in (shoulder_joint, elbow_joint):
-        subtree = _subtree(topology, root)
-        out.append(_inertial_force(topology, subtree, model, bodies, gravity, q, v, a)
-                   - hand - _muscle_force_on(layout, joints, subtree, world, F))
+    subtrees = [_subtree(topology, root) for root in (shoulder_joint, elbow_joint)]
+    pulled, pulls = zip(*[_pulls(layout, joints, subtree, world) for subtree in subtrees])
+    inertial = [_inertial_force(topology, subtree, model, bodies, gravity, q, v, a)
+                for subtree in subtrees]
+    out = reaction_exprs(pulled, pulls, inertial, F, hand)
     reactions = ca.Function("joint_reactions", [F, q, v, a, hand, model, paths, bodies, gravity],
                             out, ["F_N", "q", "v", "a", "hand_force_N", "model", "paths",
                                   "bodies", "gravity"], ["shoulder_N", "elbow_N"])
+    pull_function = ca.Function("muscle_pulls", [q, model, paths], list(pulls),
+                                ["q", "model", "paths"], ["shoulder", "elbow"])
+    inertial_function = ca.Function("inertial_forces", [q, v, a, model, bodies, gravity],
+                                    inertial, ["q", "v", "a", "model", "bodies", "gravity"],
+                                    ["shoulder_N", "elbow_N"])
     force, frame = ca.SX.sym("reaction", 3), ca.SX.sym("glenoid", 3, 3)
     limits = ca.SX.sym("limits", 2)
     local = ca.mtimes(frame.T, force)
@@ -149,20 +168,5 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
                         [ca.norm_2(force), at_elbow[0],
                          ca.sqrt(at_elbow[1] ** 2 + at_elbow[2] ** 2)],
                         ["reaction_N", "q", "model"], ["force_N", "compression_N", "shear_N"])
-    return JointLoads(reactions, elbow, glenoid)
+    return JointLoads(reactions, elbow, glenoid, pull_function, pulled, inertial_function)
 
-
-def build_activation_reactions(forces: ca.Function, reactions: ca.Function) -> ca.Function:
-    """(a, q, v, acc, model, paths, props, bodies, gravity) -> (shoulder, elbow) reactions
-    (N, torso frame) with no force on the hand: the muscle forces of activations a fed to
-    `reactions`, as one function (one intermediate for planner.ocp.intermediates)."""
-    a, q, v, model, paths, props = (ca.SX.sym(n, forces.size1_in(i))
-                                    for i, n in enumerate(forces.name_in()))
-    acc = ca.SX.sym("acc", reactions.size1_in(3))
-    bodies = ca.SX.sym("bodies", reactions.size1_in(7))
-    gravity = ca.SX.sym("gravity", reactions.size1_in(8))
-    F = forces(a, q, v, model, paths, props)
-    out = reactions(F, q, v, acc, ca.DM.zeros(3), model, paths, bodies, gravity)
-    return ca.Function("muscle_reactions", [a, q, v, acc, model, paths, props, bodies, gravity],
-                       list(out), ["a", "q", "v", "acc", "model", "paths", "props", "bodies",
-                                   "gravity"], ["shoulder_N", "elbow_N"])

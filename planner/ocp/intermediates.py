@@ -27,40 +27,58 @@ _collectors: list = []
 class Collected:
     """The intermediates declared while collecting: their symbols and definitions (SX
     columns of the outputs' structural nonzeros), in declaration order; one entry per
-    distinct call."""
+    distinct call. A definition written by a Python writer may itself go through
+    intermediates: those are collected in `inner` (the next level of the chain rule)."""
 
     def __init__(self):
-        self.symbols, self.definitions, self._seen = [], [], {}
+        self.symbols, self.definitions, self._seen, self.inner = [], [], {}, None
 
     def __bool__(self) -> bool:
         return bool(self.symbols)
 
-    def stand_in(self, function: ca.Function, args: list) -> list:
+    def stand_in(self, function, args: list, name: str) -> list:
         # The same function on the same argument expressions is the same intermediate (the
         # load terms of one knot each ask for its reactions).
-        key = (function.name(), tuple(str(a) for a in args))
+        key = (name, tuple(str(a) for a in args))
         if key not in self._seen:
-            outputs = function.call(args)
+            if isinstance(function, ca.Function):
+                outputs = function.call(args)
+            else:
+                self.inner = self.inner or Collected()
+                _collectors.append(self.inner)
+                try:
+                    outputs = list(function(*args))
+                finally:
+                    _collectors.pop()
             # one symbol per structural nonzero (a moment arm of a joint the muscle does
             # not cross stays a structural zero, and so do the Hessian entries it spares)
-            symbols = [ca.SX.sym(f"{function.name()}_{i}", o.sparsity())
-                       for i, o in enumerate(outputs)]
+            symbols = [ca.SX.sym(f"{name}_{i}", o.sparsity()) for i, o in enumerate(outputs)]
             self.symbols += [s.nz[:] for s in symbols]
             self.definitions += [o.nz[:] for o in outputs]
             self._seen[key] = symbols
         return list(self._seen[key])
 
     def vectors(self) -> tuple:
-        """(y, Y(z)): every symbol and every definition stacked, dense."""
-        y = ca.vertcat(*self.symbols)
-        return y, ca.vertcat(*self.definitions)
+        """(y, Y): every symbol and every definition stacked (Y on z and the inner
+        level's symbols)."""
+        return ca.vertcat(*self.symbols), ca.vertcat(*self.definitions)
+
+    def resolved(self):
+        """Y on z alone (the inner levels substituted)."""
+        _, Y = self.vectors()
+        if self.inner:
+            Y = ca.substitute(Y, self.inner.vectors()[0], self.inner.resolved())
+        return Y
 
 
-def through(function: ca.Function, args: list) -> list:
-    """function.call(args), or stand-in symbols for its outputs while collecting."""
+def through(function, args: list, name: str | None = None) -> list:
+    """function.call(args) (a CasADi Function) or function(*args) (a Python writer of SX
+    outputs, which may go through intermediates of its own; `name` it), or, while
+    collecting, stand-in symbols for its outputs."""
+    name = name or function.name()
     if _collectors:
-        return _collectors[-1].stand_in(function, args)
-    return function.call(args)
+        return _collectors[-1].stand_in(function, args, name)
+    return function.call(args) if isinstance(function, ca.Function) else list(function(*args))
 
 
 @contextlib.contextmanager
@@ -81,18 +99,20 @@ def chain_hessian(phi, z, found: Collected, upper: bool = True):
         H = ca.hessian(phi, z)[0]
         return ca.triu(H) if upper else H
     y, Y = found.vectors()
+    Y_z = found.resolved()
     n = z.numel()
     H = ca.hessian(phi, ca.vertcat(z, y))[0]
     H_zz, H_zy, H_yy = H[:n, :n], H[:n, n:], H[n:, n:]
-    J = ca.jacobian(Y, z)
+    J = ca.jacobian(Y_z, z)
     # only the intermediates phi uses (the elbow's reaction when only the shoulder's load
     # is costed is not): the others' second derivatives are structurally absent
     c = ca.sparsify(ca.gradient(phi, y))
     used = sorted(set(c.sparsity().get_triplet()[0]))
     weights = ca.SX.sym("c", len(used))
-    inner = ca.substitute(ca.hessian(ca.dot(weights, Y[used]), z)[0], weights,
-                          ca.densify(c)[used])
+    # c . Y: by the chain rule again through the definitions' own intermediates
+    inner = ca.substitute(chain_hessian(ca.dot(weights, Y[used]), z, found.inner or Collected(),
+                                        upper=False), weights, ca.densify(c)[used])
     cross = ca.mtimes(H_zy, J)
     total = H_zz + cross + cross.T + ca.mtimes(J.T, ca.mtimes(H_yy, J)) + inner
-    total = ca.substitute(total, y, Y)
+    total = ca.substitute(total, y, Y_z)
     return ca.triu(total) if upper else total

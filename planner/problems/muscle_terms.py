@@ -10,6 +10,7 @@ parameter filled from the solve's context, whose `muscles` is the subject's Musc
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import casadi as ca
@@ -17,6 +18,7 @@ import numpy as np
 
 from ..ocp import terms
 from ..muscles.force import joint_torques_expr
+from ..muscles.loads import reaction_exprs
 from ..ocp.intermediates import through
 from ..ocp.term import Parameter, cost, integral
 from .formulation import FORMULATION_INTERVALS
@@ -155,14 +157,27 @@ def knot_loads(ocp, p, functions, n_muscles: int, knot) -> dict:
     reaction's norm (N)."""
     q, v, a, u = knot.q, knot.v, knot.a, knot.u
     # one intermediate of the knot's Hessian (planner.ocp.intermediates): the six
-    # reaction components, through which the load terms depend on the knot
-    shoulder, elbow = through(functions.activation_reactions,
+    # reaction components, through which the load terms depend on the knot; they in turn
+    # go through the path geometry (lengths, moment arms, the crossing segments' pulls)
+    shoulder, elbow = through(functools.partial(_reactions, functions),
                               [u[:n_muscles], q, v, a, ocp.model, p["muscle_paths"],
-                               p["muscle_props"], p["muscle_bodies"], p["muscle_gravity"]])
+                               p["muscle_props"], p["muscle_bodies"], p["muscle_gravity"]],
+                              "muscle_reactions")
     compression, _, _, _, limit_shear = functions.loads.glenoid(
         shoulder, ca.reshape(p["glenoid_frame"], 3, 3), p["glenoid_limits"])
     return {"shoulder": ca.norm_2(shoulder), "compression": compression,
             "limit_shear": limit_shear, "elbow": ca.norm_2(elbow)}
+
+
+def _reactions(functions, a, q, v, acc, model, paths, props, bodies, gravity) -> list:
+    """(shoulder, elbow) reactions (N, torso frame) of activations a, no hand force: the
+    muscle layer's loads.reactions on forces.forces, written on the geometry."""
+    loads = functions.loads
+    lengths, arms = through(functions.geometry.shape, [q, model, paths])
+    forces = functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v), props)
+    pulls = through(loads.pulls, [q, model, paths])
+    return reaction_exprs(loads.pulled, pulls, loads.inertial(q, v, acc, model, bodies, gravity),
+                          forces, ca.DM.zeros(3))
 
 
 def load_weights(intervals: int, stride: int = None) -> np.ndarray:
