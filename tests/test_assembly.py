@@ -1,6 +1,6 @@
 """The two NLP structures (planner.ocp.assembly): the mapped one gives the inline one's
 plan, and its assembled derivatives (planner.ocp.derivatives) are CasADi's own and match
-finite differences."""
+finite differences (the muscle pieces' Hessians, through their intermediates, too)."""
 import casadi as ca
 import numpy as np
 import pytest
@@ -9,7 +9,7 @@ from planner.inputs.settings import PlanSettings
 from planner.inputs.subject import study_subject
 from planner.model.arm import ArmModel
 from planner.ocp import assembly
-from planner.ocp.derivatives import structured_derivatives
+from planner.ocp.derivatives import piece_hessian, structured_derivatives
 from planner.ocp.problem import OptimalControlProblem
 from planner.ocp.term import integral
 from planner.problems import bench_terms
@@ -131,10 +131,9 @@ def _fd_check(ocp, values):
         yield piece, f, jac, value, params
 
 
-def test_muscle_pieces_match_finite_differences():
-    """The muscle-driven problem's per-knot functions (muscle torques in the residuals,
-    joint loads in the integral costs): Jacobians against central differences at a
-    state inside the joint limits, activations in (0, 1)."""
+def _small_muscle_problem():
+    """The muscle-driven problem on 2 intervals (muscle torques in the residuals, the
+    protected joint's loads in the integral costs) and its numbers."""
     from cli.files import read_subject
     from tests.conftest import EXAMPLES
     from planner.problems.muscle_arm import MUSCLE_ARM, actuation_of, present_load_terms
@@ -147,9 +146,53 @@ def test_muscle_pieces_match_finite_differences():
     for term in muscle_terms.load_terms(ocp.actuation, present_load_terms(weights)):
         ocp.add_term(term)
     values, _ = nlp_numbers(ocp, MUSCLE_ARM.context(subject, arm, settings))
+    return arm, ocp, values
+
+
+def _muscle_window(rng, arm, ocp, width):
+    """A piece's window: a state inside the joint limits, activations in (0, 1)."""
     q_low, q_high, _, _ = arm.limits()
+    knot = np.concatenate([rng.uniform(q_low + 0.2, q_high - 0.2), rng.uniform(-1, 1, ocp.nq),
+                           rng.uniform(0.1, 0.9, ocp.nu), rng.uniform(-1, 1, ocp.n_extra)])
+    return np.tile(knot, width // ocp.block)
+
+
+def test_muscle_pieces_match_finite_differences():
+    """The muscle-driven problem's per-knot functions: Jacobians against central
+    differences."""
+    arm, ocp, values = _small_muscle_problem()
     rng = np.random.default_rng(2)
     for piece, f, jac, value, params in _fd_check(ocp, values):
-        knot = np.concatenate([rng.uniform(q_low + 0.2, q_high - 0.2), rng.uniform(-1, 1, ocp.nq),
-                               rng.uniform(0.1, 0.9, ocp.nu), rng.uniform(-1, 1, ocp.n_extra)])
-        _compare(f, jac, value, params, np.tile(knot, piece.width // ocp.block))
+        _compare(f, jac, value, params, _muscle_window(rng, arm, ocp, piece.width))
+
+
+def test_muscle_piece_hessians_match_finite_differences():
+    """The knot (residual with muscle torques, joint-load costs through the reactions) and
+    the interval (midpoint residual through the torques), whose Hessians go through
+    their intermediates (planner.ocp.intermediates): the derivatives' Hessian of each
+    piece's Lagrangian against central differences of CasADi's own gradient of it."""
+    arm, ocp, values = _small_muscle_problem()
+    rng = np.random.default_rng(4)
+    checked = set()
+    for piece, f, _, _, params in _fd_check(ocp, values):
+        zeta, syms = ca.SX.sym("zeta", piece.width), list(ocp.parameter_symbols.values())
+        outs = f.call([zeta, *syms])
+        lam = [ca.SX.sym(f"lam{i}", o.numel()) for i, o in enumerate(outs)]
+        lagrangian = sum(ca.dot(m, o) for m, o in zip(lam, outs))
+        H = piece_hessian(ocp, piece, zeta, lam, lagrangian)
+        hess = ca.Function("h", [zeta, *lam, *syms], [ca.densify(H)])
+        grad = ca.Function("g", [zeta, *lam, *syms], [ca.gradient(lagrangian, zeta)])
+        multipliers = [rng.normal(size=m.numel()) for m in lam]
+        z = _muscle_window(rng, arm, ocp, piece.width) + rng.uniform(-0.05, 0.05, piece.width)
+        analytic = np.triu(np.array(hess(z, *multipliers, *params)))
+        numeric = np.zeros_like(analytic)
+        for i in range(piece.width):
+            step = np.zeros(piece.width)
+            step[i] = 1e-6
+            numeric[:, i] = (np.array(grad(z + step, *multipliers, *params))
+                             - np.array(grad(z - step, *multipliers, *params))).ravel() / 2e-6
+        numeric = np.triu(0.5 * (numeric + numeric.T))
+        scale = max(1.0, np.abs(analytic).max())
+        assert 0 < np.abs(analytic).max() and np.abs(analytic - numeric).max() < 1e-5 * scale
+        checked.add(f.name())
+    assert checked == {"knot", "interval_dynamics"}

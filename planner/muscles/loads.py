@@ -169,4 +169,3 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
                          ca.sqrt(at_elbow[1] ** 2 + at_elbow[2] ** 2)],
                         ["reaction_N", "q", "model"], ["force_N", "compression_N", "shear_N"])
     return JointLoads(reactions, elbow, glenoid, pull_function, pulled, inertial_function)
-

@@ -117,14 +117,18 @@ class MuscleActuation:
 
     def torques(self, q, v, u, p):
         a, reserve = u[:self.n_muscles], u[self.n_muscles:self.steps_from]
-        # R^T F(a, l, -R v) + reserve, as forces.torques, with the path geometry (lengths
-        # and moment arms: functions of q alone) an intermediate of the Hessians
-        # (planner.ocp.intermediates)
-        lengths, arms = through(self.functions.geometry.shape,
-                                [q, p["model"], p["muscle_paths"]])
-        forces = self.functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v),
-                                                  p["muscle_props"])
+        # R^T F + reserve, as forces.torques, on the geometry (see geometry_forces)
+        arms, forces = geometry_forces(self.functions, a, q, v, p["model"], p["muscle_paths"],
+                                       p["muscle_props"])
         return joint_torques_expr(arms, forces, reserve)
+
+
+def geometry_forces(functions, a, q, v, model, paths, props) -> tuple:
+    """(moment arms R, muscle forces F(a, l, -R v)) as forces.forces gives them, with the
+    path geometry (lengths and moment arms: functions of q alone) an intermediate of the
+    Hessians (planner.ocp.intermediates)."""
+    lengths, arms = through(functions.geometry.shape, [q, model, paths])
+    return arms, functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v), props)
 
 
 def _weight(name):
@@ -173,8 +177,7 @@ def _reactions(functions, a, q, v, acc, model, paths, props, bodies, gravity) ->
     """(shoulder, elbow) reactions (N, torso frame) of activations a, no hand force: the
     muscle layer's loads.reactions on forces.forces, written on the geometry."""
     loads = functions.loads
-    lengths, arms = through(functions.geometry.shape, [q, model, paths])
-    forces = functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v), props)
+    _, forces = geometry_forces(functions, a, q, v, model, paths, props)
     pulls = through(loads.pulls, [q, model, paths])
     return reaction_exprs(loads.pulled, pulls, loads.inertial(q, v, acc, model, bodies, gravity),
                           forces, ca.DM.zeros(3))
