@@ -119,7 +119,8 @@ def muscle_nlp_key(dynamics, actuation, intervals: int, scheme: str, max_iterati
     functions = actuation.functions
     expressions = hashlib.sha256()
     for f in (functions.forces.torques, functions.forces.forces, functions.loads.reactions,
-              functions.loads.glenoid):
+              functions.loads.glenoid, functions.geometry.shape, functions.forces.of_lengths,
+              functions.loads.pulls, functions.loads.inertial):
         expressions.update(f.serialize().encode())
     shape = ("muscle", dynamics.topology, intervals, scheme, max_iterations, load_terms,
              actuation.n_muscles, actuation.n_paths, actuation.n_props,
