@@ -158,6 +158,24 @@ class ArmModel:
         """Hand position (m) at each row of q (chain order), by Pinocchio."""
         return self.frame_placements(q_chain, frame or self.layout.hands[0])[:, :3, 3]
 
+    def frame_height(self, q: np.ndarray, frame: str) -> float:
+        """World z (m) of one frame at one pose q (chain order), by Pinocchio: the same
+        float as hand_positions(q, frame)[0, 2] (the same joint placements times the same
+        frame placement), for the chest start's kinematic scans, which ask ~115k times a
+        case-elbow plan: 5 us a call against hand_positions' 18 (no batch arrays, and only
+        this frame placed, not all of them)."""
+        model, data = self.pin_model, self._data
+        frame_id = self._frame_ids.get(frame)
+        if frame_id is None:
+            frame_id = self._frame_ids[frame] = model.getFrameId(frame)
+        pin.forwardKinematics(model, data, q)
+        pin.updateFramePlacement(model, data, frame_id)
+        return float(data.oMf[frame_id].translation[2])
+
+    @functools.cached_property
+    def _frame_ids(self) -> dict:
+        return {}
+
     def skeleton(self, q_chain: np.ndarray) -> np.ndarray:
         """(knots, points, 3) positions of shoulder, elbow, [wrist,] hand, by Pinocchio.
 
