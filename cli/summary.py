@@ -3,6 +3,8 @@ from __future__ import annotations
 
 import collections
 
+from planner.report.refinement import earlier_steps, last_step
+
 from .muscle_summary import muscle_lines
 
 
@@ -76,12 +78,8 @@ def chest_line(chest: dict) -> str:
 def refinement_line(refinement: dict) -> str:
     r = refinement
     # A first of two steps (planner.solve.refine.MAX_REFINE_STEPS) that did not solve.
-    before = "".join(f"re-solved on {s['intervals']} intervals: {s['status']}, re-simulation "
-                     f"error {s['max_resimulation_error']:.1e}; "
-                     for s in r.get("steps", ())[:-1])
-    fine = before + (f"re-solved on {r['to_intervals']} intervals: {r['fine_status']}, re-simulation "
-            f"error {r['fine_max_resimulation_error']:.1e}, solve {r['fine_solve_s']:.1f} s "
-            f"(NLP build {r['fine_build_s']:.1f} s)")
+    fine = "".join(f"{step}; " for step in earlier_steps(r, 1)) + (
+        f"{last_step(r, 1)}, solve {r['fine_solve_s']:.1f} s (NLP build {r['fine_build_s']:.1f} s)")
     if r["kept"] != "refined":
         fine += f"; the plan on {r['from_intervals']} intervals is kept"
     return f"{r['reason']}; {fine}"

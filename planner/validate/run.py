@@ -13,6 +13,7 @@ import time
 from dataclasses import replace
 
 from ..inputs.settings import PlanningError
+from ..report.refinement import earlier_steps, last_step
 from ..solve.max_load import max_load as solve_max_load
 from ..solve.multistart import plan as solve_plan
 from ..validation import NO_MODEL_NUMBER, evaluate, load_measurements
@@ -99,13 +100,9 @@ def _refinement_note(plan) -> str:
         return ""
     said = "; ".join(tried.get("fine_warnings", ()))
     # Two steps (planner.solve.refine.MAX_REFINE_STEPS): the first one's outcome too.
-    before = "".join(f"; re-solved on {s['intervals']} intervals: {s['status']}, "
-                     f"re-simulation error {s['max_resimulation_error']:.2e}"
-                     for s in tried.get("steps", ())[:-1])
-    return (before + f"; re-solved on {tried['to_intervals']} intervals: {tried['fine_status']}, "
-            f"re-simulation error {tried['fine_max_resimulation_error']:.2e}"
-            + (f" ({said})" if said else "") + f"; the {tried['from_intervals']}-interval "
-            "plan is the one reported")
+    return ("".join(f"; {step}" for step in earlier_steps(tried, 2)) + "; "
+            + last_step(tried, 2) + (f" ({said})" if said else "")
+            + f"; the {tried['from_intervals']}-interval plan is the one reported")
 
 
 def _papers(measurements: dict) -> dict:
