@@ -264,8 +264,12 @@ def test_a_coach_plans_case_elbow_in_a_browser_while_another_lifter_is_planned(s
     lifter = yaml.safe_load((EXAMPLES / "case-elbow.yaml").read_text())
     other = {"name": "second-lifter", "body_mass_kg": 90, "upper_arm_m": 0.33,
              "forearm_m": 0.27, "biacromial_m": 0.42}
-    # Another user submits at the same moment: each gets its own plan.
-    status, headers, _ = _post(server.url, _form_values(other))
+    # Another user submits at the same moment: each gets its own plan. Theirs is a dumbbell
+    # bench (no chest start: no start-pose bisections, no held-pitch start), still a full
+    # plan with its grip curve and figures: 10.9 s of CPU against 16.3 s for the flat bench
+    # (second-lifter, Model B, load 6-7), CPU that case-elbow's plan, which the browser
+    # waits for, shared its two cores with (this test: 130 s at load 8).
+    status, headers, _ = _post(server.url, {**_form_values(other), "exercise": "dumbbell-bench"})
     assert status == 303
     other_path = headers["Location"]
     driver, profile = _browser()
@@ -307,5 +311,6 @@ def test_a_coach_plans_case_elbow_in_a_browser_while_another_lifter_is_planned(s
     second = json.loads(_get(server.url + other_path + "/files/plan.json")[1])
     assert second["subject"]["name"] == "second-lifter" and second["subject"]["body_mass_kg"] == 90
     assert second["grip_width_cm"] != plan["grip_width_cm"]
+    assert second["settings"]["exercise"]["name"] == "dumbbell-bench" and second["grip_curve"]
     status, home = _get(server.url + "/")
     assert "case-elbow" in home and "second-lifter" in home     # kept and listed
