@@ -8,7 +8,7 @@ import pytest
 from planner.inputs.settings import PlanSettings
 from planner.inputs.subject import study_subject
 from planner.model.arm import ArmModel
-from planner.ocp import assembly
+from planner.ocp import assembly, intermediates
 from planner.ocp.derivatives import piece_hessian, structured_derivatives
 from planner.ocp.problem import OptimalControlProblem
 from planner.ocp.term import integral
@@ -166,11 +166,21 @@ def test_muscle_pieces_match_finite_differences():
         _compare(f, jac, value, params, _muscle_window(rng, arm, ocp, piece.width))
 
 
-def test_muscle_piece_hessians_match_finite_differences():
+def test_muscle_piece_hessians_match_finite_differences(monkeypatch):
     """The knot (residual with muscle torques, joint-load costs through the reactions) and
     the interval (midpoint residual through the torques), whose Hessians go through
     their intermediates (planner.ocp.intermediates): the derivatives' Hessian of each
     piece's Lagrangian against central differences of CasADi's own gradient of it."""
+    # The chain rule must really be taken: with no intermediates collected the plain
+    # Hessian is used, which would pass the comparison without testing the chain rule.
+    chained = []
+    chain_hessian = intermediates.chain_hessian
+
+    def spy(phi, z, found, upper=True):
+        chained.append(len(found.symbols))
+        return chain_hessian(phi, z, found, upper)
+
+    monkeypatch.setattr(intermediates, "chain_hessian", spy)
     arm, ocp, values = _small_muscle_problem()
     rng = np.random.default_rng(4)
     checked = set()
@@ -195,4 +205,6 @@ def test_muscle_piece_hessians_match_finite_differences():
         scale = max(1.0, np.abs(analytic).max())
         assert 0 < np.abs(analytic).max() and np.abs(analytic - numeric).max() < 1e-5 * scale
         checked.add(f.name())
+        assert chained and chained[0] > 0       # this piece's Hessian went through them
+        chained.clear()
     assert checked == {"knot", "interval_dynamics"}

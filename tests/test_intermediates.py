@@ -45,3 +45,17 @@ def test_chain_rule_is_casadis_own_hessian():
     # outside collecting, through is the plain call: no stand-in symbols
     plain = _outer(z, k)
     assert set(map(str, ca.symvar(plain))) == {"z_0", "z_1", "z_2", "z_3", "k"}
+
+
+def test_an_intermediate_on_a_sibling_intermediate_is_refused():
+    # J = dY/dz would miss the dependence through the sibling's symbol: a wrong Hessian
+    # without an error, so through() must refuse it
+    z, k = ca.SX.sym("z", 3), ca.SX.sym("k")
+    with intermediates.collecting():
+        y, s = intermediates.through(_inner(), [z, k])
+        try:
+            intermediates.through(_inner(), [ca.vertcat(y[0], z[1], z[2]), k], "again")
+        except ValueError as error:
+            assert "same level" in str(error)
+        else:
+            raise AssertionError("an intermediate on a sibling intermediate was accepted")

@@ -181,7 +181,7 @@ def _midpoint_hessian(ocp, zeta, lam):
                            ocp.transcription.midpoint_control(u0, u1),
                            e0[ocp.extra_rows("w", midpoint=True)])
     y = ca.SX.sym("y", y_of_zeta.numel())
-    with intermediates.collecting() as found:     # and through the muscles' torques
+    with intermediates.collecting() as found:     # and through the muscles' geometry
         r = defects.residual(ocp, y[:n], y[n:2 * n], y[2 * n:3 * n],
                              y[3 * n:3 * n + ocp.nu], y[3 * n + ocp.nu:])
     H_y = intermediates.chain_hessian(ca.dot(lam, r), y, found, upper=False)

@@ -4,8 +4,8 @@
                           + d2/dz2 (c . Y(z)),   J = dY/dz,  c = dphi/dy held fixed,
 
 for a piece whose expression depends on its variables z through a few heavy quantities
-y = Y(z) (the muscles' joint torques and joint reactions: 10 numbers made of ~7k
-operations). CasADi's own SX Hessian of the flat expression pushes every Hessian direction
+y = Y(z) (the muscles' path lengths and moment arms, the pull directions of the
+segments that cross a joint, and the joint-reaction components the load terms use). CasADi's own SX Hessian of the flat expression pushes every Hessian direction
 through the whole graph; here the outer part phi (few operations, many directions) and
 the inner part (many operations, but one scalar c . Y) are differentiated apart, which
 measured 2-3x fewer instructions on the muscle-driven knot (README, Speed).
@@ -41,6 +41,15 @@ class Collected:
         # load terms of one knot each ask for its reactions).
         key = (name, tuple(str(a) for a in args))
         if key not in self._seen:
+            # An intermediate of an intermediate of the same level would leave J = dY/dz
+            # without the dependence through its sibling (resolved() substitutes only the
+            # inner level): a wrong Hessian, silently. Such a definition belongs one level
+            # down (a Python writer's own `through` calls), so refuse it here.
+            if self.symbols and ca.depends_on(ca.vertcat(*[ca.SX(a) for a in args]),
+                                              ca.vertcat(*self.symbols)):
+                raise ValueError(f"intermediate {name!r} is declared on another "
+                                 "intermediate of the same level; declare it inside a "
+                                 "Python writer (one level down) instead")
             if isinstance(function, ca.Function):
                 outputs = function.call(args)
             else:
