@@ -49,10 +49,15 @@ def knot_cost_function(ocp) -> ca.Function | None:
     if not ocp.knot_costs:
         return None
     x, u, e = knot_symbols(ocp)
-    knot = knot_of(ocp, x, u, e)
-    values = [term.knot_cost.running(ocp, knot, symbols) for term, symbols in ocp.knot_costs]
     return ca.Function("knot_costs", [x, u, e, *ocp.parameter_symbols.values()],
-                       [ca.vertcat(*values)], {"cse": True})
+                       [knot_cost_values(ocp, x, u, e)], {"cse": True})
+
+
+def knot_cost_values(ocp, x, u, e):
+    """The `integral` terms' running values at one knot's symbols, stacked in term order."""
+    knot = knot_of(ocp, x, u, e)
+    return ca.vertcat(*[term.knot_cost.running(ocp, knot, symbols)
+                        for term, symbols in ocp.knot_costs])
 
 
 def cost_weights(ocp) -> np.ndarray:
@@ -144,9 +149,7 @@ def _knot_piece(ocp, name, dynamics: bool, with_costs: bool, **fields) -> Piece:
         x, u, e = _split(ocp, zeta, 1)
         out = [defects.knot_residual(ocp, x, u, e)] if dynamics else []
         if with_costs:
-            knot = knot_of(ocp, x, u, e)
-            out.append(ca.vertcat(*[term.knot_cost.running(ocp, knot, symbols)
-                                    for term, symbols in ocp.knot_costs]))
+            out.append(knot_cost_values(ocp, x, u, e))
         return out
     zeta = ca.SX.sym("zeta", ocp.block)
     function = ca.Function(name, [zeta, *ocp.parameter_symbols.values()], outputs(zeta),
