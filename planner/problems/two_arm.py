@@ -2,9 +2,9 @@
 
 The bar is a rigid body of the subject's bar load, carried by the two hands. It stays
 horizontal and square (equal hand heights and fore-aft positions at every knot, within
-BAR_LEVEL_TOLERANCE_M) with a fixed hand separation (the grip). How its weight splits between the hands is not fixed:
-each hand's wrench on the arm is a decision at every knot and midpoint, tied to the
-bar's Newton-Euler equations:
+BAR_LEVEL_TOLERANCE_M) with a fixed hand separation (the grip). How its weight splits
+between the hands is not fixed: each hand's wrench on the arm is a decision at every
+knot and midpoint, tied to the bar's Newton-Euler equations:
 
     forces:  -(F_right + F_left) = m (a_bar - g)         (3 equations)
     moments: sum_i (p_i - c) x (-F_i) = 0                 (about the bar's fore-aft and
@@ -22,10 +22,10 @@ the knots, the rigidity left the knot and midpoint accelerations free in a direc
 collocation barely sees, and the squeeze balanced it: plans with 10 kN squeezes that
 failed re-simulation. The six force components per knot follow from the bar's motion
 through the six equations above: for a bar loaded at its centre the moment balance makes
-the vertical forces equal (up to the level band's tilt times the pushes along the bar). (Letting the hands twist the bar, with
-couples, was tried: even a symmetric lifter then "bends the bar" with equal and opposite
-couples and the plan departs from the one-arm model, so couples are left out.) The
-arm's torques satisfy RNEA(q, v, a) - J^T w = u.
+the vertical forces equal (up to the level band's tilt times the pushes along the bar).
+(Letting the hands twist the bar, with couples, was tried: even a symmetric lifter then
+"bends the bar" with equal and opposite couples and the plan departs from the one-arm
+model, so couples are left out.) The arm's torques satisfy RNEA(q, v, a) - J^T w = u.
 
 With a symmetric subject each hand carries half the bar; the push along the bar
 lets the plan cost less than two one-arm plans (tests/test_issue7.py). The bar's lateral
@@ -47,6 +47,7 @@ from ..model.arm import ArmModel, dynamics_for
 from ..ocp.problem import OptimalControlProblem
 from ..report import quantities
 from ..report.assemble import grip_flags, solution_plan
+from ..report.closed_chain import ClosedChain
 from ..report.plan import Plan
 from .bar_inertia import tilt_report
 from .bar_reach import check_bar_reach
@@ -313,8 +314,7 @@ def torso_hand_forces(world_forces, to_world: np.ndarray) -> np.ndarray:
 
 def _grip_bounds(ctx) -> tuple:
     """Bounds of the hand separation (m) at the start: the set grip, or the free-grip range."""
-    width = lambda pct: pct / 100.0 * ctx.arm.subject.biacromial_m
-    settings = ctx.settings
+    width, settings = lambda pct: pct / 100.0 * ctx.arm.subject.biacromial_m, ctx.settings
     if settings.grip_choice != "free":
         return (width(float(settings.grip_choice)),) * 2
     if settings.grip_range_pct:
@@ -342,14 +342,14 @@ def _to_plan(arm, settings, weights, solution, ocp, timings) -> Plan:
     right, left = hands["right_hand"], hands["left_hand"]
     width = float(left[0, 1] - right[0, 1])
     grip_pct = 100.0 * width / arm.subject.biacromial_m
-    yaw = arm.chain_index("right_shoulder_yaw")
-    # The hands' wrenches through knot, midpoint and next knot, as the transcription sees them.
+    yaw, chain = arm.chain_index("right_shoulder_yaw"), ClosedChain(arm, arm.subject.bar_load_kg)
+    # The NLP's hand wrenches (knot, midpoint, knot) for collocation; re-simulation: the chain's.
     hand_torque = lambda q, k, s: _contact_tau(arm, q, _quadratic(w[k], w_mid[k], w[k + 1], s))
     result = solution_plan(
         arm, settings, weights, solution, ocp, timings, 0.5 * (right + left), hand_torque,
+        resimulation_dynamics=chain.accelerations, grip_width_cm=100.0 * width,
         yaw_start_deg=math.degrees(q[0, yaw]), yaw_end_deg=math.degrees(q[-1, yaw]),
-        grip_width_cm=100.0 * width, grip_width_pct=grip_pct,
-        bound_flags=grip_flags(settings, grip_pct, None),
+        grip_width_pct=grip_pct, bound_flags=grip_flags(settings, grip_pct, None),
         bar=_bar_report(arm, hands, w, to_world, arm.hand_positions(q, "left_hand")
                         - arm.hand_positions(q, "right_hand")))
     result.bar["tilt"] = tilt_report(result.bar["hands_m"], result.time_s, arm.subject.bar_load_kg)

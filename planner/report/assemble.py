@@ -16,20 +16,26 @@ CONSTRAINT_TOLERANCE = 1e-5      # m, N·m, rad: beyond this a plan is marked fa
 
 
 def solution_plan(arm, settings: PlanSettings, weights, solution, ocp, timings, bar_path_m,
-                  extra_torque=None, torque_of=None, **fields) -> Plan:
+                  extra_torque=None, torque_of=None, resimulation_dynamics=None,
+                  **fields) -> Plan:
     """The Plan of a solution, with what every model reports: the trajectory, efforts,
     the bar path's shape (`bar_path_m`, world axes), the self-checks (collocation,
     re-simulation, constraints; `extra_torque` and `torque_of` as in
     planner.report.checks: `torque_of(q, v, u)` the joint torques (chain order) of
-    controls that are not torques) and the strength report. `fields` are the model's own
+    controls that are not torques) and the strength report. `resimulation_dynamics(q, v,
+    tau)`: the accelerations the re-simulation integrates instead of the arm's ABA with
+    `extra_torque` (two-arm plans: both arms and the bar as one closed chain, whose hand
+    forces follow the state; planner.report.closed_chain). `fields` are the model's own
     (grip, yaw, flags, ...)."""
     dt = settings.duration / settings.intervals
     nq, joints = arm.nq, arm.joint_names
     q, v = solution.x[:, :nq], solution.x[:, nq:]
     errors = checks.collocation_errors(arm, ocp.transcription, solution.x, solution.u, dt,
                                        extra_torque, torque_of)
-    gaps = checks.resimulation_errors(arm, solution.x, solution.u, dt, extra_torque=extra_torque,
-                                      torque_of=torque_of)
+    gaps = checks.resimulation_errors(
+        arm, solution.x, solution.u, dt, torque_of=torque_of,
+        extra_torque=extra_torque if resimulation_dynamics is None else None,
+        forward_dynamics=resimulation_dynamics)
     tolerance = ocp.transcription.resimulation_tolerance
     violations = ocp.violations(solution, dt)
     tau = arm.to_study(solution.u if torque_of is None else

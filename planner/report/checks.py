@@ -42,7 +42,8 @@ def collocation_errors(arm, transcription, x: np.ndarray, u: np.ndarray, dt: flo
 
 def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
                         substeps: int = RESIMULATION_SUBSTEPS, extra_torque=None,
-                        torque_of=None, per_component: bool = False) -> np.ndarray:
+                        torque_of=None, per_component: bool = False,
+                        forward_dynamics=None) -> np.ndarray:
     """Restart at each knot, integrate the dynamics (Pinocchio ABA, RK4) to the next under
     the linearly interpolated torque the transcription assumes, and return each interval's
     largest gap. (The whole lift cannot be integrated open loop: the arm is an unstable
@@ -51,8 +52,11 @@ def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
     collocation_errors) the controls (activations, reserves) are interpolated and their
     torques evaluated along the re-simulated state: the muscles' forces follow the
     arm as it really moves. `per_component`: each interval's gap in every state
-    component (intervals x 2 nq) instead of its largest."""
+    component (intervals x 2 nq) instead of its largest. `forward_dynamics(q, v, tau)`:
+    the accelerations to integrate instead of the arm's ABA (two-arm plans: both arms
+    and the bar as a closed chain, planner.report.closed_chain)."""
     nq, intervals = arm.nq, np.arange(len(x) - 1)
+    accelerations = forward_dynamics or arm.forward_dynamics
     u0, du = u[:-1], u[1:] - u[:-1]
 
     # Every interval is integrated at once (rows of `states`): the same arithmetic, row
@@ -65,7 +69,7 @@ def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
             tau = np.array([torque_of(q[k], v[k], tau[k]) for k in intervals])
         if extra_torque is not None:
             tau = tau + np.array([extra_torque(q[k], k, s) for k in intervals])
-        return np.hstack([v, np.array([arm.forward_dynamics(q[k], v[k], tau[k])
+        return np.hstack([v, np.array([accelerations(q[k], v[k], tau[k])
                                         for k in intervals])])
 
     h = 1.0 / substeps
