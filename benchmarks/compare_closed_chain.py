@@ -8,6 +8,8 @@ knots and the chain's. A comparison, not a benchmark: nothing here is asserted.
     python benchmarks/compare_closed_chain.py EXAMPLE MODEL [grip=PCT] [intervals=N]
         [max_load=1] [refine=1] [starts=N]
     python benchmarks/compare_closed_chain.py kept PATH.pkl     (a validate_lateral result)
+    python benchmarks/compare_closed_chain.py lateral GRIP_PCT [refine=1] [out=PATH.pkl]
+                                 (validate's C2 max-load at that grip, validate's settings)
 
 `kept` re-checks a kept plan from its plan.json numbers alone (knot states, torques and
 forces): the closed chain needs no midpoint forces, so only its gap is shown there.
@@ -95,6 +97,27 @@ def kept(path: str) -> None:
           f"hand forces chain - plan max {np.abs(chain.hand_forces(x, u) - w).max():.2e} N")
 
 
+def lateral(grip: float, refine: bool, out: str | None) -> None:
+    from dataclasses import replace
+    from planner.solve.max_load import max_load
+    from planner.validate.conditions import ValidationSetup
+    from planner.validate.quantities import FLAT, LateralBarForce
+    setup = ValidationSetup(read_subject(str(REPO / "examples" / "loaded.yaml")),
+                            actuation="torque")
+    settings = replace(setup.settings(FLAT, grip, LateralBarForce.MODEL), refine=refine)
+    _capture()
+    started = time.perf_counter()
+    found = max_load(setup.subject, settings, grip=grip)
+    print(f"validate's C2 max-load at {grip:g} % (refine {refine}): {found.max_load_kg:.3f} kg, "
+          f"{found.plan.status}, wall {time.perf_counter() - started:.0f} s; every solve:")
+    for row in ROWS:
+        report(row)
+    if out:                 # as benchmarks/validate_lateral.py keeps it, for its `table`
+        with open(out, "wb") as f:
+            pickle.dump({"grip": grip, "result": found,
+                         "wall_s": time.perf_counter() - started}, f)
+
+
 def main(argv) -> None:
     if argv[0] == "kept":
         for path in argv[1:]:
@@ -102,6 +125,9 @@ def main(argv) -> None:
         return
     example, model = argv[0], argv[1]
     options = dict(a.split("=", 1) for a in argv[2:])
+    if example == "lateral":
+        lateral(float(model), options.get("refine") == "1", options.get("out"))
+        return
     subject = read_subject(str(REPO / "examples" / f"{example}.yaml"))
     changes = {"model": model, "refine": options.get("refine") == "1"}
     if "grip" in options:

@@ -92,3 +92,24 @@ def test_two_arm_plan_reports_the_hands_forces_and_balances_the_bar_along_its_ax
     across = np.abs(forces).max()
     np.testing.assert_allclose(forces[:, 1], right, atol=turn * across + 1e-6)
     np.testing.assert_allclose(-forces[:, 4], left, atol=turn * across + 1e-6)
+
+
+def test_the_closed_chain_gives_back_the_plans_hand_forces(loaded_two_arm_plan):
+    """The re-simulation's closed chain (planner.report.closed_chain), solved at each
+    knot's state and torques from plan.json alone, gives the plan's own hand forces: the
+    same bar equations, so they differ by the NLP's tolerance only (measured 1e-9 N on
+    the C2 max-loads, forces of 600 N)."""
+    from planner.model.arm import ArmModel
+    from planner.report.closed_chain import ClosedChain
+    p = loaded_two_arm_plan
+    settings = PlanSettings(model="B2", inertia="anatomical")
+    arm = ArmModel.build(_asymmetric(), "B2", "anatomical", settings.exercise)
+    x = np.hstack([arm.from_study(p.q_rad), arm.from_study(p.v_rad_s)])
+    forces = torso_hand_forces(p.bar["hand_forces_N"], settings.exercise.torso_to_world())
+    chained = ClosedChain(arm, arm.subject.bar_load_kg).hand_forces(x, arm.from_study(p.tau_Nm))
+    assert np.abs(chained - forces).max() < 1e-5 * np.abs(forces).max()
+
+
+def _asymmetric():
+    from cli.files import read_subject
+    return read_subject(str(REPO / "examples" / "asymmetric.yaml"))
