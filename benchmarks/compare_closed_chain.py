@@ -10,6 +10,13 @@ knots and the chain's. A comparison, not a benchmark: nothing here is asserted.
     python benchmarks/compare_closed_chain.py kept PATH.pkl     (a validate_lateral result)
     python benchmarks/compare_closed_chain.py lateral GRIP_PCT [refine=1] [out=PATH.pkl]
                                  (validate's C2 max-load at that grip, validate's settings)
+    python benchmarks/compare_closed_chain.py refine KEPT.pkl OUT.pkl
+
+`refine` takes up a kept validate_lateral result where validate's max-load would go on
+after its first mesh: the kept plan's re-simulation redone with the closed chain, then
+planner.solve.refine on it (the finer mesh that error asks for, warm-started from the
+plan), kept as validate_lateral keeps a result. The first mesh's solve is not repeated:
+the chain changes the check, not the NLP.
 
 `kept` re-checks a kept plan from its plan.json numbers alone (knot states, torques and
 forces): the closed chain needs no midpoint forces, so only its gap is shown there.
@@ -97,17 +104,64 @@ def kept(path: str) -> None:
           f"hand forces chain - plan max {np.abs(chain.hand_forces(x, u) - w).max():.2e} N")
 
 
-def lateral(grip: float, refine: bool, out: str | None) -> None:
+def _validation_settings(grip: float, refine: bool = True):
     from dataclasses import replace
-    from planner.solve.max_load import max_load
     from planner.validate.conditions import ValidationSetup
     from planner.validate.quantities import FLAT, LateralBarForce
     setup = ValidationSetup(read_subject(str(REPO / "examples" / "loaded.yaml")),
                             actuation="torque")
-    settings = replace(setup.settings(FLAT, grip, LateralBarForce.MODEL), refine=refine)
+    return setup.subject, replace(setup.settings(FLAT, grip, LateralBarForce.MODEL),
+                                  refine=refine)
+
+
+def refine_kept(path: str, out: str) -> None:
+    import types
+    from dataclasses import replace
+    from planner.problems.max_load_two_arm import MAX_LOAD_TWO_ARMS
+    from planner.report.assemble import plan_warnings
+    from planner.solve import max_load as ml
+    from planner.solve.multistart import solver_for
+    from planner.solve.refine import refine
+    with open(path, "rb") as f:
+        saved = pickle.load(f)
+    grip, p = saved["grip"], saved["result"].plan
+    subject, settings = _validation_settings(grip)
+    load = float(p.subject["bar_load_kg"])
+    arm = ArmModel.build(replace(subject, bar_load_kg=load), settings.model,
+                         settings.inertia, settings.exercise)
+    x = np.hstack([arm.from_study(p.q_rad), arm.from_study(p.v_rad_s)])
+    dt = p.time_s[1] - p.time_s[0]
+    old = p.max_resimulation_error
+    p.resimulation_errors = checks.resimulation_errors(
+        arm, x, arm.from_study(p.tau_Nm), dt,
+        forward_dynamics=ClosedChain(arm, load).accelerations)
+    solution = types.SimpleNamespace(success=p.solver["success"], status=p.solver["status"])
+    p.warnings = plan_warnings(solution, p.collocation_errors, p.resimulation_errors,
+                               p.resimulation_tolerance, p.violations, load, dt)
+    print(f"{path}: {grip:g} %, {load:.3f} kg on {len(x) - 1} intervals; re-simulation "
+          f"{old:.2e} (forces replayed) -> {p.max_resimulation_error:.2e} (closed chain); "
+          f"{p.status}: {p.warnings}", flush=True)
+    started = time.perf_counter()
+    best = refine(subject, settings, [p], p, solver_for(settings, MAX_LOAD_TWO_ARMS))
+    wall = time.perf_counter() - started
+    found = ml.MaxLoadResult(
+        max_load_kg=float(best.subject["bar_load_kg"]), grip_width_pct=best.grip_width_pct,
+        actuation="torque", limiting_muscles=[], limiting_joints=ml.limiting_joints(best),
+        sticking=dict(best.strength["sticking"]), plan=best)
+    print(f"  after refinement ({wall:.0f} s): {found.max_load_kg:.3f} kg, {best.status} on "
+          f"{len(best.time_s) - 1} intervals, {best.solver.get('status')}, "
+          f"{best.solver.get('iterations')} iterations, re-simulation "
+          f"{best.max_resimulation_error:.2e}; refinement {best.solver.get('refinement')}")
+    with open(out, "wb") as f:
+        pickle.dump({"grip": grip, "result": found, "wall_s": saved["wall_s"] + wall}, f)
+
+
+def lateral(grip: float, refine: bool, out: str | None) -> None:
+    from planner.solve.max_load import max_load
+    subject, settings = _validation_settings(grip, refine)
     _capture()
     started = time.perf_counter()
-    found = max_load(setup.subject, settings, grip=grip)
+    found = max_load(subject, settings, grip=grip)
     print(f"validate's C2 max-load at {grip:g} % (refine {refine}): {found.max_load_kg:.3f} kg, "
           f"{found.plan.status}, wall {time.perf_counter() - started:.0f} s; every solve:")
     for row in ROWS:
@@ -119,6 +173,9 @@ def lateral(grip: float, refine: bool, out: str | None) -> None:
 
 
 def main(argv) -> None:
+    if argv[0] == "refine":
+        refine_kept(argv[1], argv[2])
+        return
     if argv[0] == "kept":
         for path in argv[1:]:
             kept(path)
