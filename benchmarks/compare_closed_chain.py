@@ -139,7 +139,7 @@ def refine_kept(path: str, out: str) -> None:
     p.warnings = plan_warnings(solution, p.collocation_errors, p.resimulation_errors,
                                p.resimulation_tolerance, p.violations, load, dt)
     print(f"{path}: {grip:g} %, {load:.3f} kg on {len(x) - 1} intervals; re-simulation "
-          f"{old:.2e} (forces replayed) -> {p.max_resimulation_error:.2e} (closed chain); "
+          f"{old:.2e} (as kept) -> {p.max_resimulation_error:.2e} (closed chain); "
           f"{p.status}: {p.warnings}", flush=True)
     started = time.perf_counter()
     best = refine(subject, settings, [p], p, solver_for(settings, MAX_LOAD_TWO_ARMS))
