@@ -4,8 +4,10 @@ torques, by Pinocchio. The re-simulation of a two-arm plan integrates these (pla
 report.checks.resimulation_errors with `forward_dynamics`), so the hands' forces follow
 the arms as they move instead of being replayed in time: replayed, the bar's mass is
 missing from the arms (a straight arm under a force given in time is an inverted
-pendulum: linearised growth 76-129 /s on the C2 max-loads, against 19-75 /s with the
-bar's mass at the hand; benchmarks/results/2026-12-20-validate-torque.md).
+pendulum). On the C2 max-loads of benchmarks/results/2026-12-20-validate-torque.md the
+chain's gaps are 3.5-6x smaller than the replayed ones; its fastest linearised modes
+still grow at 88-122 /s: the bar's yaw and roll (massless here, as in the planner: the
+hands move opposite ways) and the straight arms at lockout.
 
 The bar is exactly the planner's (planner.problems.two_arm.two_arm_terms): each hand a
 point contact with a force F_i of three components (the bar's on the hand, torso axes)
@@ -33,12 +35,13 @@ import numpy as np
 import pinocchio as pin
 
 FORCES = 6                       # x, y (along the bar), z per hand, right then left
-MOMENT_AXES = (0, 2)             # the bar's fore-aft and vertical axes (torso x, z)
 ALONG_BAR = 1                    # torso y
 
 
-def _skew(r: np.ndarray) -> np.ndarray:
-    return np.array([[0.0, -r[2], r[1]], [r[2], 0.0, -r[0]], [-r[1], r[0], 0.0]])
+def _moment_rows(r: np.ndarray) -> tuple:
+    """Rows x and z of -skew(r): the moment about the bar's centre of -F at lever r is
+    r x (-F) = -skew(r) F."""
+    return (0.0, r[2], -r[1]), (r[1], -r[0], 0.0)
 
 
 class ClosedChain:
@@ -51,6 +54,7 @@ class ClosedChain:
         self.mass = float(load_kg)
         self.gravity = np.asarray(self.model.gravity.linear, float).copy()
         self.frames = [self.model.getFrameId(h) for h in arm.layout.hands]
+        self.lower = np.tril_indices(arm.nq, -1)      # crba fills the upper triangle only
         if len(self.frames) != 2:
             raise ValueError(f"a closed chain needs two hands, model {arm.model_name} "
                              f"has {len(self.frames)}")
@@ -60,8 +64,8 @@ class ClosedChain:
         then the left, torso axes)) at state (q, v) under joint torques tau (chain order)."""
         model, data, nq, m = self.model, self.data, self.arm.nq, self.mass
         q, v = np.asarray(q, float), np.asarray(v, float)
-        M = pin.crba(model, data, q)
-        M = np.triu(M) + np.triu(M, 1).T          # crba fills the upper triangle only
+        M = np.array(pin.crba(model, data, q))
+        M[self.lower] = M.T[self.lower]
         h = pin.rnea(model, data, q, v, np.zeros(nq))
         # Jacobians, placements and the drift (dJ/dt v) at the same (q, v); the
         # Jacobians first, so that the kinematics' velocities and accelerations are the
@@ -84,10 +88,9 @@ class ClosedChain:
         A[r:r + 3, :nq] = -0.5 * m * (J[0] + J[1])
         A[r:r + 3, nq:nq + 3] = A[r:r + 3, nq + 3:] = -np.eye(3)
         b[r:r + 3] = 0.5 * m * (drift[0] + drift[1]) - m * self.gravity
-        # sum_i (p_i - c) x (-F_i) = -sum_i skew(p_i - c) F_i
-        for n, axis in enumerate(MOMENT_AXES):
-            for i in range(2):
-                A[r + 3 + n, nq + 3 * i:nq + 3 * i + 3] = -_skew(p[i] - c)[axis]
+        # sum_i (p_i - c) x (-F_i), its x and z rows
+        for i in range(2):
+            A[r + 3:r + 5, nq + 3 * i:nq + 3 * i + 3] = _moment_rows(p[i] - c)
         A[r + 5, :nq] = J[1][ALONG_BAR] - J[0][ALONG_BAR]
         b[r + 5] = drift[0][ALONG_BAR] - drift[1][ALONG_BAR]
         z = np.linalg.solve(A, b)
