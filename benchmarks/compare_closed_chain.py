@@ -11,6 +11,7 @@ knots and the chain's. A comparison, not a benchmark: nothing here is asserted.
     python benchmarks/compare_closed_chain.py lateral GRIP_PCT [refine=1] [out=PATH.pkl]
                                  (validate's C2 max-load at that grip, validate's settings)
     python benchmarks/compare_closed_chain.py refine KEPT.pkl OUT.pkl
+    python benchmarks/compare_closed_chain.py recheck KEPT.pkl OUT.pkl   (no refinement)
 
 `refine` takes up a kept validate_lateral result where validate's max-load would go on
 after its first mesh: the kept plan's re-simulation redone with the closed chain, then
@@ -114,7 +115,7 @@ def _validation_settings(grip: float, refine: bool = True):
                                   refine=refine)
 
 
-def refine_kept(path: str, out: str) -> None:
+def refine_kept(path: str, out: str, refining: bool = True) -> None:
     import types
     from dataclasses import replace
     from planner.problems.max_load_two_arm import MAX_LOAD_TWO_ARMS
@@ -132,6 +133,8 @@ def refine_kept(path: str, out: str) -> None:
     x = np.hstack([arm.from_study(p.q_rad), arm.from_study(p.v_rad_s)])
     dt = p.time_s[1] - p.time_s[0]
     old = p.max_resimulation_error
+    # A refinement kept with the plan was asked for by the old check's error: not this one's.
+    p.solver.pop("refinement", None)
     p.resimulation_errors = checks.resimulation_errors(
         arm, x, arm.from_study(p.tau_Nm), dt,
         forward_dynamics=ClosedChain(arm, load).accelerations)
@@ -142,7 +145,8 @@ def refine_kept(path: str, out: str) -> None:
           f"{old:.2e} (as kept) -> {p.max_resimulation_error:.2e} (closed chain); "
           f"{p.status}: {p.warnings}", flush=True)
     started = time.perf_counter()
-    best = refine(subject, settings, [p], p, solver_for(settings, MAX_LOAD_TWO_ARMS))
+    best = (refine(subject, settings, [p], p, solver_for(settings, MAX_LOAD_TWO_ARMS))
+            if refining else p)
     wall = time.perf_counter() - started
     found = ml.MaxLoadResult(
         max_load_kg=float(best.subject["bar_load_kg"]), grip_width_pct=best.grip_width_pct,
@@ -173,8 +177,8 @@ def lateral(grip: float, refine: bool, out: str | None) -> None:
 
 
 def main(argv) -> None:
-    if argv[0] == "refine":
-        refine_kept(argv[1], argv[2])
+    if argv[0] in ("refine", "recheck"):
+        refine_kept(argv[1], argv[2], argv[0] == "refine")
         return
     if argv[0] == "kept":
         for path in argv[1:]:
