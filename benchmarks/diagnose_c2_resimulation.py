@@ -46,7 +46,9 @@ def _capture() -> None:
 
 
 def gaps_by_component(arm, x, u, w, w_mid, dt, substeps=10) -> np.ndarray:
-    """The plan's own re-simulation (planner.report.checks), every state component's gap
+    """The replayed-force re-simulation (the hands' forces given in time: the two-arm
+    check before 2026-12-20, which this script diagnosed; the plan's own check is now the
+    closed chain of planner.report.closed_chain), every state component's gap
     (intervals x 2 nq)."""
     hand_torque = lambda q, k, s: two_arm._contact_tau(
         arm, q, two_arm._quadratic(w[k], w_mid[k], w[k + 1], s))
@@ -108,7 +110,7 @@ def analyse(c: dict, label: str) -> None:
     comp = [f"q {n}" for n in names] + [f"v {n}" for n in names]
     g = gaps_by_component(arm, x, u, w, w_mid, dt)
     per = g.max(axis=1)
-    print(f"\n== {label}: N={len(x) - 1}, max re-simulation gap {per.max():.3e} "
+    print(f"\n== {label}: N={len(x) - 1}, max replayed-force re-simulation gap {per.max():.3e} "
           f"(interval {int(per.argmax())}); intervals over 1e-3: "
           f"{np.flatnonzero(per > 1e-3).tolist()}")
     fine = gaps_by_component(arm, x, u, w, w_mid, dt, substeps=40).max(axis=1)
@@ -172,7 +174,7 @@ def main(argv) -> None:
     load = float(plan.subject["bar_load_kg"])
     print(f"C2 max-load at {grip:g} %, N={intervals}: {load:.3f} kg, {plan.solver['status']}, "
           f"{plan.solver['iterations']} iterations, {time.perf_counter() - started:.1f} s; "
-          f"re-simulation {plan.max_resimulation_error:.3e}; collocation "
+          f"re-simulation (closed chain) {plan.max_resimulation_error:.3e}; collocation "
           f"{plan.max_collocation_error:.2e}; warnings {plan.warnings}", flush=True)
     if "save" in options:
         np.savez(options["save"], load_kg=load, dt=CAPTURED["dt"],

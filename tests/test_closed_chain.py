@@ -2,7 +2,6 @@
 two-arm plans are re-simulated with: its accelerations and hand forces meet the planner's
 own equations (the arms' inverse dynamics by Pinocchio's RNEA, the bar's balance and
 rigidity with the planner's CasADi hand accelerations), and a bar held still stays still."""
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -82,6 +81,6 @@ def test_the_chain_carries_the_bars_mass(held):
 
 
 def test_a_one_handed_model_is_refused():
-    one = ArmModel.build(replace(read_subject(str(EXAMPLES / "loaded.yaml"))), "C")
+    one = ArmModel.build(read_subject(str(EXAMPLES / "loaded.yaml")), "C")
     with pytest.raises(ValueError, match="two hands"):
         ClosedChain(one, 60.0)

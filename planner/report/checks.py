@@ -55,6 +55,10 @@ def resimulation_errors(arm, x: np.ndarray, u: np.ndarray, dt: float,
     component (intervals x 2 nq) instead of its largest. `forward_dynamics(q, v, tau)`:
     the accelerations to integrate instead of the arm's ABA (two-arm plans: both arms
     and the bar as a closed chain, planner.report.closed_chain)."""
+    if extra_torque is not None and forward_dynamics is not None:
+        # a closed chain solves the hands' forces itself: replaying them too would count
+        # them twice
+        raise ValueError("resimulation_errors: give extra_torque or forward_dynamics, not both")
     nq, intervals = arm.nq, np.arange(len(x) - 1)
     accelerations = forward_dynamics or arm.forward_dynamics
     u0, du = u[:-1], u[1:] - u[:-1]
