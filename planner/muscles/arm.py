@@ -20,7 +20,7 @@ import numpy as np
 import pinocchio as pin
 
 from planner.model.dynamics import Topology, model_parameters, topology_of
-from . import frames
+from . import frames, rhythm
 from .catalogue import MuscleSet, load_muscles
 from .force import PROPERTIES, MuscleForces, build_forces
 from .geometry import MuscleGeometry, PathLayout, build_geometry, link_joints, path_layout, \
@@ -113,14 +113,21 @@ class MuscleArm:
         props = muscle_properties(muscles, scaling, local, one_side.upper_arm_m)
         shoulder = prefix + SHOULDER_JOINT
         origin = np.asarray(pin_model.jointPlacements[pin_model.getJointId(shoulder)].translation)
-        paths = tuple(tuple((prefix + link, p) if link != "torso" else (link, p + origin)
-                            for link, p in path) for path in local)
+        # Torso points as their source body's scaled points, placed by the rhythm
+        # (planner/muscles/rhythm.py) relative to the shoulder centre `origin`.
+        bodies, body_points, torso_from_thorax, humerus_to_link = frames.girdle_inputs(
+            muscles, scaling, side)
+        paths = tuple(tuple((prefix + link, p) if link != "torso" else (link, body_point)
+                            for (link, p), body_point in zip(path, points))
+                      for path, points in zip(local, body_points))
+        girdle = rhythm.girdle_parameters(muscles.girdle, origin, torso_from_thorax,
+                                          humerus_to_link, scaling.torso)
         joints = link_joints(layout, topology)
         order = topology.joint_names
         fns = functions_for(topology, tuple(sorted(joints.items(), key=lambda kv: kv[0])),
-                            path_layout(paths), order.index(shoulder),
-                            order.index(prefix + ELBOW_JOINT))
-        return cls(muscles, scaling, path_parameters(paths), props.flatten(order="F"),
+                            path_layout(paths, bodies, prefix + "upper_arm"),
+                            order.index(shoulder), order.index(prefix + ELBOW_JOINT))
+        return cls(muscles, scaling, path_parameters(paths, girdle), props.flatten(order="F"),
                    model_parameters(pin_model, topology), body_parameters(pin_model),
                    np.asarray(pin_model.gravity.linear, dtype=float),
                    frames.glenoid_frame(muscles, side), glenoid_limits(), fns)

@@ -42,13 +42,16 @@ class MuscleData:
 
 @dataclass(frozen=True)
 class Girdle:
-    """The source's joint offsets, axes and the fixed angles of clavicle, scapula, forearm."""
+    """The source's joint offsets and axes, its scapulohumeral rhythm (each girdle angle
+    per radian of shoulder elevation, rotation by rotation) and the forearm's fixed angle."""
     sternoclavicular_in_thorax_m: np.ndarray
     sternoclavicular_axes: np.ndarray    # 3 x 3, rows = rotation1..3 axes
-    sternoclavicular_angles_rad: np.ndarray
+    sternoclavicular_rhythm_rad_per_rad: np.ndarray      # rotation1, 2 (3 is fixed at 0)
     acromioclavicular_in_clavicle_m: np.ndarray
     acromioclavicular_axes: np.ndarray
-    acromioclavicular_angles_rad: np.ndarray
+    acromioclavicular_rhythm_rad_per_rad: np.ndarray     # rotation1, 2, 3
+    reference_elevation_rad: float       # the source's default shoulder_elv
+    humerus_long_axis: np.ndarray
     glenohumeral_in_scapula_m: np.ndarray
     elbow_in_humerus_m: np.ndarray
     elbow_axis: np.ndarray
@@ -57,6 +60,12 @@ class Girdle:
     pronation_rad: float
     wrist_in_radius_m: np.ndarray
     humerus_mass_kg: float
+
+    def sternoclavicular_angles_rad(self, elevation_rad: float) -> np.ndarray:
+        return np.append(self.sternoclavicular_rhythm_rad_per_rad * elevation_rad, 0.0)
+
+    def acromioclavicular_angles_rad(self, elevation_rad: float) -> np.ndarray:
+        return self.acromioclavicular_rhythm_rad_per_rad * elevation_rad
 
 
 @dataclass(frozen=True)
@@ -83,10 +92,28 @@ def _vector(data, key) -> np.ndarray:
     return value
 
 
+def _rhythm(data, name, n) -> np.ndarray:
+    """Slopes (rad per rad of elevation) of the source's two-point couplers through (0, 0)."""
+    key = name.replace("_rad_per_rad", "")
+    splines = data.get(key)
+    if not isinstance(splines, list) or len(splines) != n:
+        raise MuscleDataError(f"girdle.{key}: expected {n} couplers")
+    out = []
+    for spline in splines:
+        x, y = (np.asarray(spline.get(k, ()), dtype=float) for k in ("x", "y"))
+        if x.shape != (2,) or y.shape != (2,) or x[0] != 0 or y[0] != 0 or x[1] <= 0:
+            raise MuscleDataError(f"girdle.{key}: {spline.get('coordinate')}: expected a "
+                                  "two-point spline from (0, 0) to a positive x")
+        out.append(y[1] / x[1])
+    return np.asarray(out)
+
+
 def _girdle(data) -> Girdle:
     fields = {}
     for name, kind in Girdle.__annotations__.items():
-        if kind == "float":
+        if name.endswith("_rhythm_rad_per_rad"):
+            fields[name] = _rhythm(data, name, 2 if name.startswith("sterno") else 3)
+        elif kind == "float":
             fields[name] = float(data[name])
         elif name.endswith("_axes"):
             axes = np.asarray(data[name], dtype=float)

@@ -58,7 +58,7 @@ def build_forces(geometry: MuscleGeometry, nq: int, n_model: int) -> MuscleForce
     a = ca.SX.sym("a", n)
     q, v, reserve = ca.SX.sym("q", nq), ca.SX.sym("v", nq), ca.SX.sym("reserve", nq)
     model = ca.SX.sym("model", n_model)
-    paths = ca.SX.sym("paths", 3 * geometry.layout.n_points)
+    paths = ca.SX.sym("paths", geometry.layout.n_parameters)
     props = ca.SX.sym("props", len(PROPERTIES) * n)
     p = ca.reshape(props, len(PROPERTIES), n)
     fmax, lopt, lts, pen, vmax = (p[i, :].T for i in range(len(PROPERTIES)))

@@ -14,8 +14,11 @@ centre line (glenohumeral -> elbow, elbow -> wrist) on the link's +x (2.7 deg fo
 humerus, 11 deg for the forearm: the source's carrying angle, which the planner's arm does
 not have), then scaled by the subject's segment length over the source's.
 
-Held still (planner/muscles/README.md says why): the clavicle and scapula at the source's
-default pose (its rhythm at 30 deg elevation), the forearm's pronation at its default.
+The clavicle and scapula move with the arm's elevation (planner/muscles/rhythm.py, the
+source's rhythm); `girdle_pose` and the reference paths of `muscle_paths` are that rhythm
+at the source's default 30 deg elevation, the pose that sets the source's sizes, the
+glenoid frame and the muscles' length scaling. Held still (planner/muscles/README.md
+says why): the forearm's pronation at its default.
 """
 from __future__ import annotations
 
@@ -85,13 +88,15 @@ class GirdlePose:
     wrist_in_ulna_m: np.ndarray
 
 
-def girdle_pose(g: Girdle) -> GirdlePose:
-    R_clav = body_fixed_rotation(g.sternoclavicular_axes, g.sternoclavicular_angles_rad)
+def girdle_pose(g: Girdle, elevation_rad: float | None = None) -> GirdlePose:
+    """At `elevation_rad` of shoulder elevation (default: the source's reference pose)."""
+    e = g.reference_elevation_rad if elevation_rad is None else elevation_rad
+    R_clav = body_fixed_rotation(g.sternoclavicular_axes, g.sternoclavicular_angles_rad(e))
     p_clav = g.sternoclavicular_in_thorax_m
     # `unrotscap` undoes the clavicle's rotation, so the acromioclavicular joint turns the
     # scapula from the thorax's orientation.
     p_scap = p_clav + R_clav @ g.acromioclavicular_in_clavicle_m
-    R_scap = body_fixed_rotation(g.acromioclavicular_axes, g.acromioclavicular_angles_rad)
+    R_scap = body_fixed_rotation(g.acromioclavicular_axes, g.acromioclavicular_angles_rad(e))
     pronation = rotation(g.pronation_axis, g.pronation_rad)
     return GirdlePose((R_clav, p_clav), (R_scap, p_scap),
                       p_scap + R_scap @ g.glenohumeral_in_scapula_m, pronation,
@@ -181,6 +186,21 @@ def muscle_paths(muscles: MuscleSet, scaling: Scaling, side: str = "right") -> t
     return tuple(tuple((link, reflect @ p) for link, p in
                        (to_link(muscles, q.body, q.point_m, scaling) for q in m.path))
                  for m in muscles.muscles)
+
+
+def girdle_inputs(muscles: MuscleSet, scaling: Scaling, side: str = "right") -> tuple:
+    """What the rhythm (planner/muscles/rhythm.py) needs of the `side` arm: per muscle and
+    point, the source body of torso-side points (None on the arm) and those points in
+    their body's own frame scaled by the torso factor (m); the map of thorax vectors to
+    the torso frame and of humerus vectors to the upper-arm link's frame."""
+    reflect = MIRROR if side == "left" else np.eye(3)
+    align = segment_alignments(muscles)["upper_arm"]
+    bodies = tuple(tuple(q.body if q.body in TORSO_BODIES else None for q in m.path)
+                   for m in muscles.muscles)
+    points = tuple(tuple(scaling.torso * np.asarray(q.point_m, dtype=float)
+                         if q.body in TORSO_BODIES else None for q in m.path)
+                   for m in muscles.muscles)
+    return bodies, points, reflect @ OPENSIM_TO_TORSO, reflect @ align @ OPENSIM_TO_TORSO
 
 
 def glenoid_frame(muscles: MuscleSet, side: str = "right") -> np.ndarray:

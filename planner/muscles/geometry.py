@@ -6,7 +6,13 @@ the sum of its straight segments. Points move with `planner.model.dynamics.link_
 the model's topology and the muscles' layout, and take the numbers (the skeleton's `model`
 vector, the subject's scaled path points) as inputs: one build serves every subject.
 
+Torso-side points (thorax, clavicle, scapula) move with the arm's elevation by the source's
+scapulohumeral rhythm (planner/muscles/rhythm.py) when the layout names their bodies; the
+rhythm's numbers are a block at the end of the `paths` vector.
+
 Moment arm r = -dl/dq (m): a positive moment arm means tension turns the joint positively.
+With the rhythm it includes the girdle's share (dl/d elevation . d elevation/dq), as the
+source's moment arms about its coupled shoulder_elv do.
 """
 from __future__ import annotations
 
@@ -16,12 +22,17 @@ import casadi as ca
 import numpy as np
 
 from planner.model.dynamics import Topology, link_placements_expr
+from . import rhythm
 
 
 @dataclass(frozen=True)
 class PathLayout:
     """Which link each path point is fixed in, per muscle: the structure, not the numbers."""
     links: tuple              # per muscle, a tuple of link names ('torso' = the base)
+    # Per muscle and point, the source body ('thorax', 'clavicle', 'scapula') of torso
+    # points, None on the arm; None altogether: torso points fixed in the torso frame.
+    bodies: tuple | None = None
+    elevation_link: str | None = None     # the link whose orientation sets the elevation
 
     @property
     def n_muscles(self) -> int:
@@ -31,15 +42,24 @@ class PathLayout:
     def n_points(self) -> int:
         return sum(len(p) for p in self.links)
 
+    @property
+    def n_parameters(self) -> int:
+        """Length of the `paths` vector: 3 per point, then the rhythm's block if any."""
+        return 3 * self.n_points + (rhythm.N_PARAMETERS if self.bodies is not None else 0)
 
-def path_layout(paths) -> PathLayout:
-    """`paths` as from planner.muscles.frames.muscle_paths."""
-    return PathLayout(tuple(tuple(link for link, _ in path) for path in paths))
+
+def path_layout(paths, bodies=None, elevation_link=None) -> PathLayout:
+    """`paths` as from planner.muscles.frames.muscle_paths; `bodies` (as from
+    frames.girdle_inputs) and `elevation_link` to move the torso points with the rhythm."""
+    return PathLayout(tuple(tuple(link for link, _ in path) for path in paths), bodies,
+                      elevation_link)
 
 
-def path_parameters(paths) -> np.ndarray:
-    """The points of `paths` (m, link frames) as one vector, 3 per point in path order."""
-    return np.concatenate([np.asarray(p, dtype=float) for path in paths for _, p in path])
+def path_parameters(paths, girdle=None) -> np.ndarray:
+    """The points of `paths` (m, link frames; with the rhythm, torso points in their source
+    body's frame) as one vector, 3 per point in path order, then the `girdle` block."""
+    points = [np.asarray(p, dtype=float) for path in paths for _, p in path]
+    return np.concatenate(points + ([] if girdle is None else [np.asarray(girdle, float)]))
 
 
 def link_joints(layout, topology: Topology) -> dict:
@@ -52,15 +72,32 @@ def link_joints(layout, topology: Topology) -> dict:
     return out
 
 
-def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q):
-    """3 x n_points: every path point in the torso (world) frame."""
+def elevation_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q):
+    """The thoracohumeral elevation (rad) the rhythm is driven by."""
+    R = link_placements_expr(topology, model, q)[joints[layout.elevation_link]][0]
+    return rhythm.elevation_expr(points[3 * layout.n_points:], R)
+
+
+def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q,
+                      elevation=None):
+    """3 x n_points: every path point in the torso (world) frame; the girdle at
+    `elevation` (rad) if given, else at the arm's own (elevation_expr)."""
     placements = link_placements_expr(topology, model, q)
+    girdle = None
+    if layout.bodies is not None:
+        block = points[3 * layout.n_points:]
+        if elevation is None:
+            elevation = rhythm.elevation_expr(block, placements[joints[layout.elevation_link]][0])
+        girdle = rhythm.girdle_placements_expr(block, elevation)
     columns, k = [], 0
-    for links in layout.links:
-        for link in links:
+    for m, links in enumerate(layout.links):
+        for i, link in enumerate(links):
             local = points[3 * k:3 * k + 3]
             j = joints[link]
-            if j is None:
+            if j is None and girdle is not None:
+                columns.append(rhythm.torso_point_expr(block, girdle, layout.bodies[m][i],
+                                                       local))
+            elif j is None:
                 columns.append(local)
             else:
                 R, p = placements[j]
@@ -90,20 +127,37 @@ class MuscleGeometry:
     lengths: ca.Function       # (q, model, paths) -> l (n_muscles, m)
     velocities: ca.Function    # (q, v, model, paths) -> dl/dt (n_muscles, m/s)
     moment_arms: ca.Function   # (q, model, paths) -> R = -dl/dq (n_muscles x nq, m)
+    # With the rhythm: (q, model, paths) -> elevation (rad), and (q, elevation, model,
+    # paths) -> lengths (m) with the girdle held at that elevation (tests split the
+    # moment arms with it into the arm's share and the girdle's); else None.
+    elevation: ca.Function | None = None
+    lengths_at: ca.Function | None = None
 
 
 def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> MuscleGeometry:
     q, v = ca.SX.sym("q", topology.nq), ca.SX.sym("v", topology.nq)
     model = ca.SX.sym("model", topology.n_parameters)
-    paths = ca.SX.sym("paths", 3 * layout.n_points)
+    paths = ca.SX.sym("paths", layout.n_parameters)
     world = world_points_expr(topology, joints, layout, model, paths, q)
     length = lengths_expr(layout, world)
     jac = ca.jacobian(length, q)
     names = ["q", "model", "paths"]
+    extra = {}
+    if layout.bodies is not None:
+        e = ca.SX.sym("elevation")
+        extra = {"elevation": ca.Function(
+                     "elevation", [q, model, paths],
+                     [elevation_expr(topology, joints, layout, model, paths, q)],
+                     names, ["elevation_rad"]),
+                 "lengths_at": ca.Function(
+                     "muscle_lengths_at", [q, e, model, paths],
+                     [lengths_expr(layout, world_points_expr(topology, joints, layout, model,
+                                                             paths, q, e))],
+                     ["q", "elevation", "model", "paths"], ["l_m"])}
     return MuscleGeometry(
         layout,
         ca.Function("muscle_points", [q, model, paths], [world], names, ["p_m"]),
         ca.Function("muscle_lengths", [q, model, paths], [length], names, ["l_m"]),
         ca.Function("muscle_velocities", [q, v, model, paths], [ca.mtimes(jac, v)],
                     ["q", "v", "model", "paths"], ["ldot_m_s"]),
-        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]))
+        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]), **extra)

@@ -119,7 +119,7 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
     q, v, a = (ca.SX.sym(n, nq) for n in ("q", "v", "a"))
     hand = ca.SX.sym("hand_force", 3)
     model = ca.SX.sym("model", topology.n_parameters)
-    paths = ca.SX.sym("paths", 3 * layout.n_points)
+    paths = ca.SX.sym("paths", layout.n_parameters)
     bodies, gravity = ca.SX.sym("bodies", 4 * nq), ca.SX.sym("gravity", 3)
     world = geometry.points(q, model, paths)
     out = []

@@ -18,7 +18,8 @@
 #   <pennation_angle_at_optimal>, <max_contraction_velocity>, and the <location> of each
 #   fixed <PathPoint> in its <socket_parent_frame> body, in the source's path order;
 #   under `girdle`, the joint offsets (<translation> of the joints' parent offset frames),
-#   the rotation axes (<axis>) and the <default_value> of the coordinates named there.
+#   the rotation axes (<axis>), the girdle's coordinate couplers (SimmSpline points) and
+#   the <default_value> of the coordinates named there.
 # WHAT WAS LEFT OUT (listed per muscle): ConditionalPathPoints and MovingPathPoints (they
 #   switch on/off or move with a coordinate, which would make lengths non-smooth or need
 #   the source's coordinates) and every wrapping surface (PathWrap). The source's fixed
@@ -26,7 +27,7 @@
 #   does to the moment arms (measured in tests/test_muscles_geometry.py and, against the
 #   source model's own moment arms, tests/test_muscles_source.py).
 #
-# BODIES: thorax, clavicle, scapula (held still at the pose under `girdle`: our torso),
+# BODIES: thorax, clavicle, scapula (our torso; the girdle turns with elevation, `girdle`),
 #   humerus (our upper_arm link), ulna and radius (our forearm link, pronation fixed).
 # Frames: OpenSim's, x anterior, y superior, z to the right; planner/muscles/frames.py
 #   maps them to the planner's torso frame, in one place.
@@ -38,20 +39,41 @@ source:
     - Holzbaur, Murray & Delp 2005, Ann Biomed Eng 33:829-840
   file: pyomeca/biobuddy@bb86d67a4f5e25709162a4a87dd6332956ce4d65:examples/models/MOBL_ARMS_41.osim
 
-# The shoulder girdle and the arm's joint centres. The clavicle and scapula are held at the
-# source's default pose: the <default_value>s below are the values its coordinate couplers
-# (a scapulohumeral rhythm linear in shoulder_elv, two-point SimmSplines from 0 to 150 deg)
-# give at the file's default shoulder_elv = 0.523599 rad (30 deg).
+# The shoulder girdle and the arm's joint centres. The clavicle and scapula move with the
+# thoracohumeral elevation by the source's scapulohumeral rhythm (planner/muscles/rhythm.py):
+# its <CoordinateCouplerConstraint>s sternoclavicular_r2_con, sternoclavicular_r3_con,
+# acromioclavicular_r1_con, _r2_con and _r3_con (independent coordinate shoulder_elv,
+# scale_factor 1), each a two-point <SimmSpline> through (0, 0), so linear: the `*_rhythm`
+# entries carry each spline's <x> and <y> verbatim (rad), in the joint's rotation order.
+# Four of the five splines end at 150 deg (2.61799 rad); sternoclavicular_r3's ends at
+# 180 deg (3.14159). (unrotscap_* and unrothum_* are coupled to the negatives of the same
+# splines: they undo the clavicle's and scapula's rotations, so the scapula turns from the
+# thorax's orientation and the humerus's orientation is the shoulder coordinates' alone.)
+# The pose the source's own <default_value>s hold (the rhythm at its default
+# shoulder_elv = 0.523598785852187 rad, 30 deg) is the reference pose: source sizes and the
+# glenoid frame are taken there.
 girdle:
   # sternoclavicular joint: clavicle frame origin in the thorax frame
   sternoclavicular_in_thorax_m: [0.006325, 0.00693, 0.025465]
   # body-fixed rotation sequence (rotation1, rotation2, rotation3 of the CustomJoint)
   sternoclavicular_axes: [[0.0153, 0.9892987, -0.14509996], [-0.99447254, 0.0, -0.10499695], [-0.10387335, 0.14590438, 0.98383039]]
-  sternoclavicular_angles_rad: [-0.126711190176656, 0.0536688797165195, 0.0]
+  # rotation1 <- sternoclavicular_r2, rotation2 <- sternoclavicular_r3 (rotation3 is Constant 0)
+  sternoclavicular_rhythm:
+    - {coordinate: sternoclavicular_r2, x: [0.0, 2.61799], y: [0.0, -0.633555]}
+    - {coordinate: sternoclavicular_r3, x: [0.0, 3.14159], y: [0.0, 0.322013]}
   # unrotscap (undoes the clavicle's rotation) then acromioclavicular: scapula origin in the clavicle frame
   acromioclavicular_in_clavicle_m: [-0.01433, 0.02007, 0.135535]
   acromioclavicular_axes: [[0.15709493, 0.94726859, -0.27929088], [-0.75408404, 0.29759402, 0.58548703], [0.63769985, 0.11859997, 0.76109982]]
-  acromioclavicular_angles_rad: [-0.0256564385069043, 0.207346311199255, 0.0932007398819235]
+  # rotation1 <- acromioclavicular_r2, rotation2 <- _r3, rotation3 <- _r1
+  acromioclavicular_rhythm:
+    - {coordinate: acromioclavicular_r2, x: [0.0, 2.61799], y: [0.0, -0.128282]}
+    - {coordinate: acromioclavicular_r3, x: [0.0, 2.61799], y: [0.0, 1.03673]}
+    - {coordinate: acromioclavicular_r1, x: [0.0, 2.61799], y: [0.0, 0.466003]}
+  # shoulder_elv's <default_value> (rad): the reference pose
+  reference_elevation_rad: 0.523598785852187
+  # the humerus's long axis: shoulder0's rotation1 <axis> (elv_angle; shoulder2's
+  # shoulder_rot has the same), in the thorax's orientation at the zero pose
+  humerus_long_axis: [0.0048, 0.99908918, 0.04240001]
   # glenohumeral joint centre (origin of the humerus frame) in the scapula frame
   glenohumeral_in_scapula_m: [-0.00955, -0.034, 0.009]
   # elbow joint centre (ulna frame origin) in the humerus frame; elbow flexion axis
