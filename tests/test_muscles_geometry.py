@@ -34,10 +34,13 @@ def test_link_placements_match_pinocchio(setup):
 
 
 def test_zero_pose_lengths_match_the_symbolic_kinematics(setup):
+    # The reference paths hold the girdle at the source's reference elevation (30 deg).
     subject, _, _, arm = setup
     paths = frames.muscle_paths(arm.muscles, arm.scaling)
+    reference = arm.muscles.girdle.reference_elevation_rad
+    at_zero = arm.functions.geometry.lengths_at(np.zeros(4), reference, arm.model, arm.paths)
     assert np.allclose(zero_pose_lengths(paths, subject.upper_arm_m),
-                       arm.lengths_m(np.zeros(4)), atol=1e-12)
+                       np.asarray(at_zero).ravel(), atol=1e-12)
 
 
 def test_moment_arms_are_minus_the_finite_difference_of_length(setup):
@@ -63,9 +66,21 @@ def test_lengthening_speed_is_the_time_derivative_of_length(setup):
         assert np.allclose(speed, fd, atol=1e-8)
 
 
+def arm_share_of_moment_arms(arm, q):
+    """-dl/dq with the girdle held at the arm's elevation in q: the moment arms of the
+    forces the paths put on the arm's own bodies (the rhythm's share left out)."""
+    geometry = arm.functions.geometry
+    qs = ca.MX.sym("q", len(q))
+    elevation = float(geometry.elevation(q, arm.model, arm.paths))
+    lengths = geometry.lengths_at(qs, elevation, arm.model, arm.paths)
+    return -np.asarray(ca.Function("j", [qs], [ca.jacobian(lengths, qs)])(q))
+
+
 def test_muscle_torques_match_pinocchio_rnea_of_the_path_forces(setup):
     # R^T F against Pinocchio: the path tensions as external forces on the arm's bodies,
     # without gravity and at rest, need -tau from the joints (tau = rnea = -sum J^T f).
+    # With the rhythm, R also carries the girdle's share (its path points move with the
+    # elevation, tests/test_muscles_rhythm.py): Pinocchio sees the arm's share.
     _, _, pin_model, arm = setup
     model = pin_model.copy()
     model.gravity.linear = np.zeros(3)
@@ -76,7 +91,7 @@ def test_muscle_torques_match_pinocchio_rnea_of_the_path_forces(setup):
         forces = rng.uniform(0, 500, n)
         fext = muscle_fext(arm, model, data, q, forces)
         tau_pin = pin.rnea(model, data, q, np.zeros(4), np.zeros(4), fext)
-        tau = arm.moment_arms_m(q).T @ forces
+        tau = arm_share_of_moment_arms(arm, q).T @ forces
         assert np.allclose(tau, -tau_pin, atol=1e-9)
 
 
@@ -130,15 +145,31 @@ def _arms(arm, q):
     return {n: R[i] for i, n in enumerate(arm.names)}
 
 
+@pytest.mark.parametrize("abduction_deg", [
+    pytest.param(15, marks=pytest.mark.xfail(
+        strict=True, reason="disagreement: with the source's rhythm the middle deltoid's "
+        "abduction lever at 15 deg is 1.36 cm (the source model: 2.83 cm with its moving "
+        "via point and wraps, which we omit; tests/test_muscles_source.py)")),
+    30, 60, 90])
+def test_middle_deltoid_elevates_in_abduction(setup, abduction_deg):
+    assert _arms(setup[3], [0.0, np.radians(abduction_deg), 0.0, 0.3])["DELT2"][1] > 0.015
+
+
 @pytest.mark.parametrize("abduction_deg", [15, 30, 60, 90])
 def test_abduction_roles_against_hik_ackland_2019(setup, abduction_deg):
     r = _arms(setup[3], [0.0, np.radians(abduction_deg), 0.0, 0.3])
-    assert r["DELT2"][1] > 0.015
     for depressor in ("PECM2", "PECM3", "LAT1", "LAT2", "LAT3", "TMAJ"):
         assert r[depressor][1] < 0, depressor
-    if abduction_deg == 15:
-        elevators = {n: v[1] for n, v in r.items()}
-        assert max(elevators, key=elevators.get) == "SUPSP"
+
+
+@pytest.mark.xfail(strict=True, reason="disagreement of the source model itself: at 15 deg "
+                   "of coronal abduction its largest elevator is the middle deltoid (2.83 "
+                   "cm; supraspinatus 2.02, OpenSim); ours, with the rhythm, the posterior "
+                   "deltoid (2.21 cm, the source's 1.84; supraspinatus 1.65)")
+def test_supraspinatus_leads_early_abduction(setup):
+    r = _arms(setup[3], [0.0, np.radians(15), 0.0, 0.3])
+    elevators = {n: v[1] for n, v in r.items()}
+    assert max(elevators, key=elevators.get) == "SUPSP"
 
 
 @pytest.mark.xfail(strict=True, reason="disagreement of the source model itself: its "

@@ -32,7 +32,10 @@ def test_static_pose_by_hand(setup):
     F = np.zeros(len(arm.names))
     F[arm.names.index("DELT2")] = 300.0
     F[arm.names.index("BRA")] = 200.0
-    paths = frames.muscle_paths(arm.muscles, arm.scaling)
+    # The girdle at the zero pose's elevation (the rhythm, planner/muscles/rhythm.py).
+    zero = np.zeros(4)
+    elevation = float(arm.functions.geometry.elevation(zero, arm.model, arm.paths))
+    paths = frames.muscle_paths(arm.muscles, arm.scaling, elevation_rad=elevation)
     offset = {"torso": np.zeros(3), "upper_arm": np.zeros(3),
               "forearm": np.array([subject.upper_arm_m, 0, 0])}
     delt2 = [offset[link] + p for link, p in paths[arm.names.index("DELT2")]]
@@ -46,7 +49,6 @@ def test_static_pose_by_hand(setup):
     shoulder_by_hand = -(m_upper + m_fore) * g - hand - delt2_pull
     # Elbow: the humerus holds the forearm against its weight, the load and brachialis.
     elbow_by_hand = -m_fore * g - hand - bra_pull_on_forearm
-    zero = np.zeros(4)
     shoulder, elbow = arm.reactions_N(F, zero, zero, zero, hand)
     assert np.allclose(shoulder, shoulder_by_hand, atol=1e-10)
     assert np.allclose(elbow, elbow_by_hand, atol=1e-10)

@@ -1,7 +1,8 @@
 """Our simplified paths against the source model's own moment arms (OpenSim 4.6 on
 MOBL_ARMS_41.osim, with its wrapping, conditional and moving points and rhythm:
 planner/muscles/data/mobl_arms_moment_arms.yaml), on an arm of the source's own size so
-that only the simplifications differ.
+that only the simplifications differ: elbow flexion, coronal abduction and sagittal flexion
+(the press's plane).
 
 Agreement band: 1.0 cm. The entries outside it are this model's known disagreements,
 listed here with what we measured; the test fails if the list changes either way (a fix,
@@ -21,31 +22,41 @@ KNOWN_DISAGREEMENTS = {
     # Full extension: the source's conditional via points and elbow wrap hold these
     # paths off the joint; without them the moment arms fall to ~0.
     ("elbow_flexion", "BRA", 0): -1.35, ("elbow_flexion", "BRD", 0): -1.19,
-    # Middle deltoid: its moving via point and wraps are gone (low at 15, high at 90 deg).
-    ("shoulder_elv", "DELT2", 15): -1.10, ("shoulder_elv", "DELT2", 90): 1.27,
-    ("shoulder_elv", "DELT1", 90): -1.20,
-    # Posterior deltoid: an abductor at low elevation in the source, not here.
-    ("shoulder_elv", "DELT3", 15): -1.65, ("shoulder_elv", "DELT3", 30): -1.71,
-    ("shoulder_elv", "DELT3", 60): -1.00,
-    ("shoulder_elv", "SUPSP", 60): 1.10,
-    ("shoulder_elv", "INFSP", 90): 1.48, ("shoulder_elv", "TMIN", 90): 1.37,
-    # Teres major and latissimus: without their wraps on the humerus they pull across the
-    # joint from below and depress the arm 2-3 cm too strongly at low elevation.
-    ("shoulder_elv", "TMAJ", 15): -2.19, ("shoulder_elv", "TMAJ", 30): -2.23,
-    ("shoulder_elv", "TMAJ", 60): -1.50,
-    ("shoulder_elv", "LAT1", 15): -2.49, ("shoulder_elv", "LAT1", 30): -2.02,
-    ("shoulder_elv", "LAT2", 15): -3.13, ("shoulder_elv", "LAT2", 30): -2.77,
-    ("shoulder_elv", "LAT2", 60): -1.65, ("shoulder_elv", "LAT3", 15): -1.03,
-    # Pectoralis major's sternal and costal parts: their thorax wrap and moving points
-    # gave longer levers in the source.
-    ("shoulder_elv", "PECM2", 15): 1.59, ("shoulder_elv", "PECM2", 30): 1.21,
-    ("shoulder_elv", "PECM3", 15): 2.66, ("shoulder_elv", "PECM3", 30): 2.34,
-    ("shoulder_elv", "PECM3", 60): 1.44,
+    # Coronal abduction (with the rhythm: 12 of 95 outside, 25 with the girdle held).
+    # Middle deltoid: its moving via point and wraps are gone (low at low elevation).
+    ("shoulder_elv", "DELT2", 15): -1.52, ("shoulder_elv", "DELT2", 30): -1.13,
+    # Latissimus: without its wraps on the humerus it pulls across the joint from below
+    # and depresses the arm 1-3 cm too strongly at low elevation.
+    ("shoulder_elv", "LAT1", 15): -1.82, ("shoulder_elv", "LAT1", 30): -1.35,
+    ("shoulder_elv", "LAT2", 15): -3.04, ("shoulder_elv", "LAT2", 30): -2.68,
+    ("shoulder_elv", "LAT2", 60): -1.64, ("shoulder_elv", "LAT3", 15): -1.08,
+    # Pectoralis major's costal part: its thorax wrap and moving points gave a longer
+    # lever in the source.
+    ("shoulder_elv", "PECM3", 15): 1.32, ("shoulder_elv", "PECM3", 30): 1.19,
+    # Sagittal flexion (the press's plane; 18 of 90 outside). Pectoralis major: no thorax
+    # wrap and no moving points, so its parts adduct too little at 30-120 deg and too
+    # much at 150.
+    ("shoulder_elv_flexion", "PECM1", 60): 1.87, ("shoulder_elv_flexion", "PECM1", 90): 2.23,
+    ("shoulder_elv_flexion", "PECM1", 120): 1.06,
+    ("shoulder_elv_flexion", "PECM2", 30): 1.38, ("shoulder_elv_flexion", "PECM2", 60): 1.75,
+    ("shoulder_elv_flexion", "PECM2", 150): -1.30,
+    ("shoulder_elv_flexion", "PECM3", 30): 1.81, ("shoulder_elv_flexion", "PECM3", 60): 1.55,
+    ("shoulder_elv_flexion", "PECM3", 150): -1.50,
+    # Latissimus, teres major and the triceps' long head: their humeral and glenoid wraps
+    # keep their extension levers with the arm overhead in the source; straight lines
+    # cross the joint and lose 1.4-3.4 cm there.
+    ("shoulder_elv_flexion", "LAT1", 30): 1.00, ("shoulder_elv_flexion", "LAT1", 60): 1.10,
+    ("shoulder_elv_flexion", "LAT1", 90): 1.00, ("shoulder_elv_flexion", "LAT1", 120): 2.22,
+    ("shoulder_elv_flexion", "LAT1", 150): 3.36, ("shoulder_elv_flexion", "LAT2", 150): 2.63,
+    ("shoulder_elv_flexion", "LAT3", 150): 2.68, ("shoulder_elv_flexion", "TMAJ", 150): 1.37,
+    ("shoulder_elv_flexion", "TRIlong", 150): 1.36,
 }
 # Model C's joint matching each source coordinate, and the rest of the pose (chain order:
-# pitch, yaw, rotation, elbow). Coronal-plane abduction (elv_angle 0) is Model C's yaw.
+# pitch, yaw, rotation, elbow). Coronal-plane abduction (elv_angle 0) is Model C's yaw,
+# sagittal flexion (elv_angle 90 deg) its pitch.
 POSES = {"elbow_flexion": (3, lambda a: [0.0, 0.0, 0.0, a]),
-         "shoulder_elv": (1, lambda a: [0.0, a, 0.0, np.radians(17.0)])}
+         "shoulder_elv": (1, lambda a: [0.0, a, 0.0, np.radians(17.0)]),
+         "shoulder_elv_flexion": (0, lambda a: [a, 0.0, 0.0, np.radians(17.0)])}
 
 
 @pytest.fixture(scope="module")
@@ -80,5 +91,16 @@ def test_moment_arms_against_the_source_model(source_sized_arm):
     assert set(outside) == set(KNOWN_DISAGREEMENTS), outside
     for key, measured in KNOWN_DISAGREEMENTS.items():
         assert outside[key] == pytest.approx(measured, abs=0.01), key
-    # 7 elbow muscles at 5 angles, 15 shoulder muscles at 4: 95 entries, 25 outside.
-    assert len(diff) == 95 and len(outside) == 25
+    # 7 elbow muscles at 5 angles, 15 shoulder muscles at 4 in abduction (95 entries, 12
+    # outside), 18 muscles at 5 angles in flexion (90 entries, 18 outside).
+    assert len(diff) == 185 and len(outside) == 30
+
+
+def test_press_muscles_flex_the_shoulder_as_the_source_does(source_sized_arm):
+    # The press's prime movers in its plane: anterior deltoid, coracobrachialis and the
+    # biceps within the band at every angle (DELT1 with the source's own sign change
+    # above ~115 deg: the rhythm's doing, the fixed girdle turned it negative at 100).
+    diff = _comparison(source_sized_arm)
+    for muscle in ("DELT1", "DELT2", "CORB", "BIClong", "BICshort"):
+        for angle in (30, 60, 90, 120, 150):
+            assert abs(diff[("shoulder_elv_flexion", muscle, angle)]) <= BAND_M, (muscle, angle)

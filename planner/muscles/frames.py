@@ -155,10 +155,13 @@ def segment_alignments(muscles: MuscleSet) -> dict:
             "forearm": aligning_rotation(OPENSIM_TO_TORSO @ pose.wrist_in_ulna_m)}
 
 
-def to_link(muscles: MuscleSet, body: str, point, scaling: Scaling) -> tuple:
-    """(link, point in that link's frame, m) of a point fixed in a source body."""
+def to_link(muscles: MuscleSet, body: str, point, scaling: Scaling,
+            elevation_rad: float | None = None) -> tuple:
+    """(link, point in that link's frame, m) of a point fixed in a source body; torso
+    points with the girdle at `elevation_rad` (default the reference pose), relative to
+    the glenohumeral centre (planner/muscles/rhythm.py)."""
     g = muscles.girdle
-    pose = girdle_pose(g)
+    pose = girdle_pose(g, elevation_rad)
     align = segment_alignments(muscles)
     p = np.asarray(point, dtype=float)
     if body in TORSO_BODIES:
@@ -177,14 +180,17 @@ def to_link(muscles: MuscleSet, body: str, point, scaling: Scaling) -> tuple:
     return "forearm", scaling.forearm * (align["forearm"] @ OPENSIM_TO_TORSO @ p)
 
 
-def muscle_paths(muscles: MuscleSet, scaling: Scaling, side: str = "right") -> tuple:
+def muscle_paths(muscles: MuscleSet, scaling: Scaling, side: str = "right",
+                 elevation_rad: float | None = None) -> tuple:
     """Per muscle, its path as ((link, point_m), ...) in the planner's link frames of the
-    `side` arm (torso points relative to that arm's shoulder centre)."""
+    `side` arm (torso points relative to that arm's shoulder centre, the girdle at
+    `elevation_rad`, default the source's reference pose)."""
     if side not in SIDES:
         raise ValueError(f"side must be one of {', '.join(SIDES)}, got {side!r}")
     reflect = MIRROR if side == "left" else np.eye(3)
     return tuple(tuple((link, reflect @ p) for link, p in
-                       (to_link(muscles, q.body, q.point_m, scaling) for q in m.path))
+                       (to_link(muscles, q.body, q.point_m, scaling, elevation_rad)
+                                        for q in m.path))
                  for m in muscles.muscles)
 
 
