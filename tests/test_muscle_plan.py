@@ -142,7 +142,7 @@ def test_joint_loads_at_a_static_hold(small):
                                           zero, np.zeros(3))
     g = muscles.gravity
     assert loads["shoulder"]["compression_N"][0] == pytest.approx(
-        muscles.glenoid_loads(shoulder)["compression_N"])
+        muscles.glenoid_loads(shoulder, q)["compression_N"])
     assert loads["elbow"]["force_N"][0] == pytest.approx(muscles.elbow_loads(elbow, q)["force_N"])
     weight_only, _ = muscles.reactions_N(np.zeros(n), q, zero, zero, np.zeros(3))
     arm_mass = sum(arm.pin_model.inertias[i].mass for i in range(1, arm.pin_model.njoints))

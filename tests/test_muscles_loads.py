@@ -58,9 +58,10 @@ def test_static_pose_by_hand(setup):
     assert at_elbow["compression_N"] == pytest.approx(elbow_by_hand[0], abs=1e-10)
     assert at_elbow["shear_N"] == pytest.approx(np.hypot(*elbow_by_hand[1:]), abs=1e-10)
     # In the glenoid frame: compression along its normal, shear across it.
-    G = frames.glenoid_frame(arm.muscles)
+    # The glenoid with the scapula at the zero pose's elevation, by the numeric girdle.
+    G = frames.glenoid_frame(arm.muscles, elevation_rad=elevation)
     local = G.T @ shoulder_by_hand
-    loads = arm.glenoid_loads(shoulder)
+    loads = arm.glenoid_loads(shoulder, zero)
     assert loads["compression_N"] == pytest.approx(local[2], abs=1e-10)
     assert loads["shear_N"] == pytest.approx(np.hypot(local[0], local[1]), abs=1e-10)
     assert loads["shear_over_compression"] == pytest.approx(
@@ -118,11 +119,12 @@ def test_rotator_cuff_compresses_and_the_deltoid_alone_shears(setup, q):
     cuff = np.zeros(n)
     for name in ("SUPSP", "INFSP", "SUBSC", "TMIN"):
         cuff[arm.names.index(name)] = 300.0
-    loads = arm.glenoid_loads(arm.reactions_N(cuff, q, zero, zero, np.zeros(3))[0] - weight_only)
+    loads = arm.glenoid_loads(arm.reactions_N(cuff, q, zero, zero, np.zeros(3))[0] - weight_only,
+                              q)
     assert loads["compression_N"] > 0 and loads["instability_ratio"] < 1.0
     if not q.any():
         deltoid = np.zeros(n)
         deltoid[arm.names.index("DELT2")] = 300.0
         shoulder = arm.reactions_N(deltoid, q, zero, zero, np.zeros(3))[0] - weight_only
-        loads = arm.glenoid_loads(shoulder)
+        loads = arm.glenoid_loads(shoulder, q)
         assert loads["shear_N"] > abs(loads["compression_N"])

@@ -83,3 +83,17 @@ def test_girdle_share_of_the_moment_arms_is_the_finite_difference_over_elevation
                            atol=1e-7)
         # and the share is not nothing: the girdle's muscles feel it
         assert np.abs(girdle).max() > 1e-3
+
+
+def test_glenoid_turns_with_the_scapula(arm):
+    # The symbolic turn of the reference glenoid frame against the numeric girdle at the
+    # arm's elevation (numpy rotations, frames.girdle_pose), at rest and overhead.
+    geometry = arm.functions.geometry
+    for q in (np.zeros(4), np.array([2.3, 0.2, 0.4, 0.5])):
+        e = float(geometry.elevation(q, arm.model, arm.paths))
+        turn = np.asarray(geometry.scapula_turn(q, arm.model, arm.paths))
+        assert np.allclose(turn @ arm.glenoid,
+                           frames.glenoid_frame(arm.muscles, elevation_rad=e), atol=1e-12)
+    # Overhead the glenoid faces up (towards the head, -x): upward rotation of the scapula.
+    overhead = frames.glenoid_frame(arm.muscles, elevation_rad=np.radians(150))
+    assert overhead[0, 2] < arm.glenoid[0, 2] - 0.3

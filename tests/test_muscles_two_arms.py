@@ -45,7 +45,7 @@ def test_each_arm_of_c2_is_model_c_and_the_left_mirrors_the_right(arms):
         assert np.allclose(sl, frames.MIRROR @ s1, atol=1e-9)
         assert np.allclose(el, frames.MIRROR @ e1, atol=1e-9)
         # The glenoid reads the same loads on both sides.
-        g1, gl = one.glenoid_loads(s1), left.glenoid_loads(sl)
+        g1, gl = one.glenoid_loads(s1, q), left.glenoid_loads(sl, both)
         assert gl == pytest.approx(g1, rel=1e-9, abs=1e-9)
 
 

@@ -85,7 +85,8 @@ class MuscleArm:
     model: np.ndarray         # the skeleton's `model` vector (planner.model.dynamics)
     bodies: np.ndarray        # mass and centre of mass per joint (loads.body_parameters)
     gravity: np.ndarray       # m/s^2, torso frame
-    glenoid: np.ndarray       # 3 x 3, columns anterior / superior / normal (torso frame)
+    glenoid: np.ndarray       # 3 x 3, columns anterior / superior / normal (torso frame,
+                              # the girdle's reference pose; loads turn it with the scapula)
     glenoid_limits: np.ndarray    # shear / compression: superior-inferior, anterior-posterior
     functions: MuscleFunctions
 
@@ -158,9 +159,10 @@ class MuscleArm:
         out = self.functions.loads.elbow(elbow_reaction_N, q, self.model)
         return {k: float(v) for k, v in zip(("force_N", "compression_N", "shear_N"), out)}
 
-    def glenoid_loads(self, shoulder_reaction_N) -> dict:
-        out = self.functions.loads.glenoid(shoulder_reaction_N, self.glenoid,
-                                           self.glenoid_limits)
+    def glenoid_loads(self, shoulder_reaction_N, q) -> dict:
+        """In the glenoid's frame at pose q (it turns with the scapula)."""
+        out = self.functions.loads.glenoid(shoulder_reaction_N, q, self.model, self.paths,
+                                           self.glenoid, self.glenoid_limits)
         return {k: float(v) for k, v in zip(("compression_N", "shear_N",
                                              "shear_over_compression", "instability_ratio",
                                              "limit_shear_N"), out)}

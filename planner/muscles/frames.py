@@ -209,7 +209,8 @@ def girdle_inputs(muscles: MuscleSet, scaling: Scaling, side: str = "right") -> 
     return bodies, points, reflect @ OPENSIM_TO_TORSO, reflect @ align @ OPENSIM_TO_TORSO
 
 
-def glenoid_frame(muscles: MuscleSet, side: str = "right") -> np.ndarray:
+def glenoid_frame(muscles: MuscleSet, side: str = "right",
+                  elevation_rad: float | None = None) -> np.ndarray:
     """3 x 3, columns (anterior, superior, normal) of the `side` glenoid in the torso frame:
     for the right a right-handed set, ordered like the source's (and ISB's) x anterior,
     y superior, z lateral; the left's is its mirror image (left-handed, so that each
@@ -220,9 +221,10 @@ def glenoid_frame(muscles: MuscleSet, side: str = "right") -> np.ndarray:
     acromioclavicular rotation3 axis (the scapular spine's direction: the three
     acromioclavicular axes are orthonormal, the scapula's anatomical axes), superior its
     rotation1 axis, both carried by the scapula's fixed pose. The normal points out of
-    the glenoid's face towards the humeral head."""
+    the glenoid's face towards the humeral head. With the scapula at `elevation_rad`
+    (default its reference pose; the loads turn it with the rhythm)."""
     g = muscles.girdle
-    R_scap = girdle_pose(g).scapula[0]
+    R_scap = girdle_pose(g, elevation_rad).scapula[0]
     normal = R_scap @ g.acromioclavicular_axes[2]
     normal /= np.linalg.norm(normal)
     superior = R_scap @ g.acromioclavicular_axes[0]

@@ -132,6 +132,9 @@ class MuscleGeometry:
     # moment arms with it into the arm's share and the girdle's); else None.
     elevation: ca.Function | None = None
     lengths_at: ca.Function | None = None
+    # (q, model, paths) -> 3 x 3 rotation of the scapula from its reference pose (torso
+    # frame; the identity without the rhythm): turns the glenoid frame.
+    scapula_turn: ca.Function | None = None
 
 
 def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> MuscleGeometry:
@@ -142,10 +145,17 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
     length = lengths_expr(layout, world)
     jac = ca.jacobian(length, q)
     names = ["q", "model", "paths"]
-    extra = {}
+    turn = ca.SX.eye(3)
+    if layout.bodies is not None:
+        block = paths[3 * layout.n_points:]
+        girdle = rhythm.girdle_placements_expr(
+            block, elevation_expr(topology, joints, layout, model, paths, q))
+        turn = rhythm.scapula_turn_expr(block, girdle)
+    extra = {"scapula_turn": ca.Function("scapula_turn", [q, model, paths], [turn], names,
+                                         ["R"])}
     if layout.bodies is not None:
         e = ca.SX.sym("elevation")
-        extra = {"elevation": ca.Function(
+        extra |= {"elevation": ca.Function(
                      "elevation", [q, model, paths],
                      [elevation_expr(topology, joints, layout, model, paths, q)],
                      names, ["elevation_rad"]),

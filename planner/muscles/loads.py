@@ -102,8 +102,10 @@ class JointLoads:
     # (reaction, q, model) -> force_N, compression_N (along the forearm's long axis, the
     # humerus pushing the forearm away), shear_N: the elbow reaction in the forearm's frame
     elbow: ca.Function
-    # (reaction, glenoid 3x3: columns anterior, superior, normal, limits: superior-inferior
-    # and anterior-posterior shear / compression, glenoid_limits()) -> compression_N, shear_N,
+    # (reaction, q, model, paths, glenoid 3x3 at the girdle's reference pose: columns
+    # anterior, superior, normal, turned here with the scapula by the rhythm; limits:
+    # superior-inferior and anterior-posterior shear / compression, glenoid_limits())
+    # -> compression_N, shear_N,
     # shear_over_compression, instability_ratio (<= 1 inside the glenoid's limit),
     # limit_shear_N (the shear scaled by the limit's ellipse; instability_ratio is it over
     # compression). The magnitudes have a kink at zero shear and the ratios blow up at
@@ -130,17 +132,19 @@ def build_loads(geometry: MuscleGeometry, topology: Topology, joints: dict,
     reactions = ca.Function("joint_reactions", [F, q, v, a, hand, model, paths, bodies, gravity],
                             out, ["F_N", "q", "v", "a", "hand_force_N", "model", "paths",
                                   "bodies", "gravity"], ["shoulder_N", "elbow_N"])
-    force, frame = ca.SX.sym("reaction", 3), ca.SX.sym("glenoid", 3, 3)
+    force, reference = ca.SX.sym("reaction", 3), ca.SX.sym("glenoid", 3, 3)
     limits = ca.SX.sym("limits", 2)
+    # The glenoid turns with the scapula (the rhythm): its reference-pose frame, turned.
+    frame = ca.mtimes(geometry.scapula_turn(q, model, paths), reference)
     local = ca.mtimes(frame.T, force)
     # frame columns: anterior, superior, normal (frames.glenoid_frame)
     anterior, superior, compression = local[0], local[1], local[2]
     shear = ca.sqrt(anterior ** 2 + superior ** 2)
     ellipse = ca.sqrt((superior / limits[0]) ** 2 + (anterior / limits[1]) ** 2)
-    glenoid = ca.Function("glenoid_loads", [force, frame, limits],
+    glenoid = ca.Function("glenoid_loads", [force, q, model, paths, reference, limits],
                           [compression, shear, shear / compression, ellipse / compression,
                            ellipse],
-                          ["reaction_N", "glenoid", "limits"],
+                          ["reaction_N", "q", "model", "paths", "glenoid", "limits"],
                           ["compression_N", "shear_N", "shear_over_compression",
                            "instability_ratio", "limit_shear_N"])
     R_forearm, _ = link_placements_expr(topology, model, q)[elbow_joint]

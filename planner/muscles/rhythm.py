@@ -34,7 +34,8 @@ import numpy as np
 ELEVATION_SMOOTHING_RAD = 1e-2
 BODIES = ("thorax", "clavicle", "scapula")
 # Layout of the girdle block: name -> size
-_BLOCK = (("origin", 3), ("torso_from_thorax", 9), ("scale", 1), ("axis_thorax", 3),
+_BLOCK = (("origin", 3), ("torso_from_thorax", 9), ("scale", 1), ("reference", 1),
+          ("axis_thorax", 3),
           ("axis_link", 3), ("sc_offset", 3), ("sc_axes", 6), ("sc_rates", 2),
           ("ac_offset", 3), ("ac_axes", 9), ("ac_rates", 3), ("gh_offset", 3))
 N_PARAMETERS = sum(n for _, n in _BLOCK)
@@ -53,7 +54,8 @@ def girdle_parameters(girdle, origin, torso_from_thorax, humerus_to_link, scale)
     axis = _unit(girdle.humerus_long_axis)
     torso_from_thorax = np.asarray(torso_from_thorax, dtype=float)
     parts = {"origin": origin, "torso_from_thorax": torso_from_thorax.flatten(),
-             "scale": [scale], "axis_thorax": torso_from_thorax @ axis,
+             "scale": [scale], "reference": [girdle.reference_elevation_rad],
+             "axis_thorax": torso_from_thorax @ axis,
              "axis_link": np.asarray(humerus_to_link) @ axis,
              "sc_offset": girdle.sternoclavicular_in_thorax_m,
              "sc_axes": np.concatenate([_unit(a) for a in girdle.sternoclavicular_axes[:2]]),
@@ -117,3 +119,13 @@ def torso_point_expr(block, placements, body, point):
     F = ca.reshape(b["torso_from_thorax"], 3, 3).T      # stored row by row
     local = ca.mtimes(R, point) + b["scale"] * (t - placements["glenohumeral"])
     return b["origin"] + ca.mtimes(F, local)
+
+
+def scapula_turn_expr(block, placements):
+    """3 x 3 rotation (torso frame) of the scapula from its reference pose to `placements`'
+    (girdle_placements_expr): what turns the glenoid frame (frames.glenoid_frame, taken at
+    the reference pose) with the rhythm."""
+    b = _split(block)
+    F = ca.reshape(b["torso_from_thorax"], 3, 3).T
+    R_ref = girdle_placements_expr(block, b["reference"])["scapula"][0]
+    return ca.mtimes([F, placements["scapula"][0], R_ref.T, F.T])

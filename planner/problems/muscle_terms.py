@@ -152,7 +152,8 @@ def knot_loads(ocp, p, functions, n_muscles: int, knot) -> dict:
         forces, q, v, a, ca.DM.zeros(3), ocp.model, p["muscle_paths"], p["muscle_bodies"],
         p["muscle_gravity"])
     compression, _, _, _, limit_shear = functions.loads.glenoid(
-        shoulder, ca.reshape(p["glenoid_frame"], 3, 3), p["glenoid_limits"])
+        shoulder, q, ocp.model, p["muscle_paths"], ca.reshape(p["glenoid_frame"], 3, 3),
+        p["glenoid_limits"])
     return {"shoulder": ca.norm_2(shoulder), "compression": compression,
             "limit_shear": limit_shear, "elbow": ca.norm_2(elbow)}
 

@@ -19,7 +19,7 @@ def joint_loads(arm, muscles, x: np.ndarray, u: np.ndarray, time_s: np.ndarray) 
         acc = arm.forward_dynamics(q, v, tau)
         forces = muscles.forces_N(control[:n], q, v)
         shoulder, elbow = muscles.reactions_N(forces, q, v, acc, np.zeros(3))
-        rows["shoulder"].append(muscles.glenoid_loads(shoulder))
+        rows["shoulder"].append(muscles.glenoid_loads(shoulder, q))
         rows["elbow"].append(muscles.elbow_loads(elbow, q))
     keys = {"shoulder": ("compression_N", "shear_N", "instability_ratio"),
             "elbow": ("force_N", "compression_N", "shear_N")}
