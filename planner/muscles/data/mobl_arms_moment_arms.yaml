@@ -47,7 +47,7 @@ shoulder_elv_flexion:
   # with OpenSim 4.6 (4.6-2026-06-22-85aaf64) on the same file and in the same way as the
   # tables above (coordinates set, others 0, Model.assemble for the couplers,
   # Muscle.computeMomentArm); the script reproduced the shoulder_elv table above to all
-  # four digits first.
+  # four digits first (benchmarks/opensim_reference.py, its modes check and flexion).
   angles_deg: [30, 60, 90, 120, 150]
   moment_arm_m:
     DELT1: [0.0437, 0.0420, 0.0252, -0.0032, -0.0235]
@@ -70,8 +70,8 @@ shoulder_elv_flexion:
     BICshort: [-0.0073, -0.0256, -0.0325, -0.0318, -0.0263]
 
 # The source's glenohumeral centre (humerus origin) in the thorax frame (m), elv_angle
-# 90 deg, same OpenSim run: it moves with the girdle, 7.0 cm from 0 to 150 deg of
-# elevation (6.0 cm from the 30 deg reference pose). The planner keeps a fixed centre
+# 90 deg, same OpenSim run (benchmarks/opensim_reference.py glenohumeral): it moves with
+# the girdle, 7.0 cm from 0 to 150 deg of elevation (6.0 cm from the 30 deg reference). The planner keeps a fixed centre
 # (planner/muscles/rhythm.py); tests/test_muscles_rhythm.py checks our girdle against it.
 glenohumeral_in_thorax_m:
   angles_deg: [0, 30, 60, 90, 120, 150]
