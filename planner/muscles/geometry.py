@@ -88,15 +88,16 @@ def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, mode
         block = points[3 * layout.n_points:]
         if elevation is None:
             elevation = rhythm.elevation_expr(block, placements[joints[layout.elevation_link]][0])
-        girdle = rhythm.girdle_placements_expr(block, elevation)
+        girdle = rhythm.torso_placements_expr(block,
+                                              rhythm.girdle_placements_expr(block, elevation))
     columns, k = [], 0
     for m, links in enumerate(layout.links):
         for i, link in enumerate(links):
             local = points[3 * k:3 * k + 3]
             j = joints[link]
             if j is None and girdle is not None:
-                columns.append(rhythm.torso_point_expr(block, girdle, layout.bodies[m][i],
-                                                       local))
+                A, c = girdle[layout.bodies[m][i]]
+                columns.append(c + ca.mtimes(A, local))
             elif j is None:
                 columns.append(local)
             else:

@@ -111,14 +111,18 @@ def girdle_placements_expr(block, elevation) -> dict:
             "glenohumeral": t_scap + ca.mtimes(R_scap, b["gh_offset"])}
 
 
-def torso_point_expr(block, placements, body, point):
-    """A point of `body` (its scaled source-frame coordinates, m) in the torso frame,
-    relative to the source's moving glenohumeral centre placed at the arm's origin."""
+def torso_placements_expr(block, placements) -> dict:
+    """body -> (A, c): a point p of `body` (its scaled source-frame coordinates, m) is at
+    A p + c in the torso frame, relative to the source's moving glenohumeral centre placed
+    at the arm's origin. Per body, once: each point then costs one affine map."""
     b = _split(block)
-    R, t = placements[body]
     F = ca.reshape(b["torso_from_thorax"], 3, 3).T      # stored row by row
-    local = ca.mtimes(R, point) + b["scale"] * (t - placements["glenohumeral"])
-    return b["origin"] + ca.mtimes(F, local)
+    out = {}
+    for body in BODIES:
+        R, t = placements[body]
+        out[body] = (ca.mtimes(F, R),
+                     b["origin"] + ca.mtimes(F, b["scale"] * (t - placements["glenohumeral"])))
+    return out
 
 
 def scapula_turn_expr(block, placements):
