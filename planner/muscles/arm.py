@@ -121,12 +121,14 @@ class MuscleArm:
         paths = tuple(tuple((prefix + link, p) if link != "torso" else (link, body_point)
                             for (link, p), body_point in zip(path, points))
                       for path, points in zip(local, body_points))
-        girdle = rhythm.girdle_parameters(muscles.girdle, origin, torso_from_thorax,
-                                          humerus_to_link, scaling.torso)
+        girdle = rhythm.subject_parameters(origin, scaling.torso)
         joints = link_joints(layout, topology)
         order = topology.joint_names
         fns = functions_for(topology, tuple(sorted(joints.items(), key=lambda kv: kv[0])),
-                            path_layout(paths, bodies, prefix + "upper_arm"),
+                            path_layout(paths, bodies, prefix + "upper_arm",
+                                        rhythm.girdle_constants(muscles.girdle,
+                                                                torso_from_thorax,
+                                                                humerus_to_link)),
                             order.index(shoulder), order.index(prefix + ELBOW_JOINT))
         return cls(muscles, scaling, path_parameters(paths, girdle), props.flatten(order="F"),
                    model_parameters(pin_model, topology), body_parameters(pin_model),

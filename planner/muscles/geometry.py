@@ -33,6 +33,7 @@ class PathLayout:
     # points, None on the arm; None altogether: torso points fixed in the torso frame.
     bodies: tuple | None = None
     elevation_link: str | None = None     # the link whose orientation sets the elevation
+    girdle: tuple | None = None           # the rhythm's constants (rhythm.girdle_constants)
 
     @property
     def n_muscles(self) -> int:
@@ -44,15 +45,20 @@ class PathLayout:
 
     @property
     def n_parameters(self) -> int:
-        """Length of the `paths` vector: 3 per point, then the rhythm's block if any."""
+        """Length of the `paths` vector: 3 per point, then the rhythm's subject inputs."""
         return 3 * self.n_points + (rhythm.N_PARAMETERS if self.bodies is not None else 0)
 
 
-def path_layout(paths, bodies=None, elevation_link=None) -> PathLayout:
+def path_layout(paths, bodies=None, elevation_link=None, girdle=None) -> PathLayout:
     """`paths` as from planner.muscles.frames.muscle_paths; `bodies` (as from
-    frames.girdle_inputs) and `elevation_link` to move the torso points with the rhythm."""
+    frames.girdle_inputs), `elevation_link` and the `girdle` constants
+    (rhythm.girdle_constants) to move the torso points with the rhythm."""
     return PathLayout(tuple(tuple(link for link, _ in path) for path in paths), bodies,
-                      elevation_link)
+                      elevation_link, girdle)
+
+
+def _block(layout: PathLayout, points):
+    return rhythm.block_expr(points[3 * layout.n_points:], layout.girdle)
 
 
 def path_parameters(paths, girdle=None) -> np.ndarray:
@@ -75,7 +81,7 @@ def link_joints(layout, topology: Topology) -> dict:
 def elevation_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q):
     """The thoracohumeral elevation (rad) the rhythm is driven by."""
     R = link_placements_expr(topology, model, q)[joints[layout.elevation_link]][0]
-    return rhythm.elevation_expr(points[3 * layout.n_points:], R)
+    return rhythm.elevation_expr(_block(layout, points), R)
 
 
 def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q,
@@ -85,7 +91,7 @@ def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, mode
     placements = link_placements_expr(topology, model, q)
     girdle = None
     if layout.bodies is not None:
-        block = points[3 * layout.n_points:]
+        block = _block(layout, points)
         if elevation is None:
             elevation = rhythm.elevation_expr(block, placements[joints[layout.elevation_link]][0])
         girdle = rhythm.torso_placements_expr(block,
@@ -148,7 +154,7 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
     names = ["q", "model", "paths"]
     turn = ca.SX.eye(3)
     if layout.bodies is not None:
-        block = paths[3 * layout.n_points:]
+        block = _block(layout, paths)
         girdle = rhythm.girdle_placements_expr(
             block, elevation_expr(topology, joints, layout, model, paths, q))
         turn = rhythm.scapula_turn_expr(block, girdle)

@@ -23,8 +23,11 @@ muscles' paths keep the source's geometry around the joint exactly (the humerus 
 relative to the same centre), and what is dropped is the joint centre's translation
 against the thorax and the bench (planner/muscles/README.md, Simplifications).
 
-The numbers are one vector per arm (`girdle_parameters`, appended to the `paths` vector)
-so that one build of the functions serves every subject, as everywhere in the layer.
+The subject's numbers (the arm's origin and the torso scale) are appended to the `paths`
+vector (`subject_parameters`), so that one build of the functions serves every subject, as
+everywhere in the layer; the source's girdle (axes, rhythm, offsets) and the side's frame
+maps are the same for every subject and are folded into the build as constants
+(`girdle_constants`, carried by the path layout), which keeps the expressions small.
 """
 from __future__ import annotations
 
@@ -33,12 +36,13 @@ import numpy as np
 
 ELEVATION_SMOOTHING_RAD = 1e-2
 BODIES = ("thorax", "clavicle", "scapula")
-# Layout of the girdle block: name -> size
-_BLOCK = (("origin", 3), ("torso_from_thorax", 9), ("scale", 1), ("reference", 1),
-          ("axis_thorax", 3),
-          ("axis_link", 3), ("sc_offset", 3), ("sc_axes", 6), ("sc_rates", 2),
-          ("ac_offset", 3), ("ac_axes", 9), ("ac_rates", 3), ("gh_offset", 3))
-N_PARAMETERS = sum(n for _, n in _BLOCK)
+# Layout of the girdle block: name -> size. The first two are the subject's (inputs), the
+# rest constants of the build.
+_BLOCK = (("origin", 3), ("scale", 1), ("torso_from_thorax", 9), ("reference", 1),
+          ("axis_thorax", 3), ("axis_link", 3), ("sc_offset", 3), ("sc_axes", 6),
+          ("sc_rates", 2), ("ac_offset", 3), ("ac_axes", 9), ("ac_rates", 3),
+          ("gh_offset", 3))
+N_PARAMETERS = 4
 
 
 def _unit(v):
@@ -46,15 +50,20 @@ def _unit(v):
     return v / np.linalg.norm(v)
 
 
-def girdle_parameters(girdle, origin, torso_from_thorax, humerus_to_link, scale) -> np.ndarray:
-    """The block of numbers for one arm: `origin` its shoulder centre (torso frame, m),
-    `torso_from_thorax` the 3x3 map of thorax vectors to the torso frame (mirrored for a
-    left arm), `humerus_to_link` the 3x3 map of humerus vectors to the upper-arm link's
-    frame, `scale` the torso scale factor."""
+def subject_parameters(origin, scale) -> np.ndarray:
+    """The inputs for one arm: `origin` its shoulder centre (torso frame, m), `scale` the
+    torso scale factor."""
+    return np.concatenate([np.asarray(origin, dtype=float), [float(scale)]])
+
+
+def girdle_constants(girdle, torso_from_thorax, humerus_to_link) -> tuple:
+    """The build's constants for one side: `torso_from_thorax` the 3x3 map of thorax
+    vectors to the torso frame (mirrored for a left arm), `humerus_to_link` the 3x3 map of
+    humerus vectors to the upper-arm link's frame; the rest from the data file."""
     axis = _unit(girdle.humerus_long_axis)
     torso_from_thorax = np.asarray(torso_from_thorax, dtype=float)
-    parts = {"origin": origin, "torso_from_thorax": torso_from_thorax.flatten(),
-             "scale": [scale], "reference": [girdle.reference_elevation_rad],
+    parts = {"torso_from_thorax": torso_from_thorax.flatten(),
+             "reference": [girdle.reference_elevation_rad],
              "axis_thorax": torso_from_thorax @ axis,
              "axis_link": np.asarray(humerus_to_link) @ axis,
              "sc_offset": girdle.sternoclavicular_in_thorax_m,
@@ -64,9 +73,14 @@ def girdle_parameters(girdle, origin, torso_from_thorax, humerus_to_link, scale)
              "ac_axes": np.concatenate([_unit(a) for a in girdle.acromioclavicular_axes]),
              "ac_rates": girdle.acromioclavicular_rhythm_rad_per_rad,
              "gh_offset": girdle.glenohumeral_in_scapula_m}
-    out = np.concatenate([np.asarray(parts[name], dtype=float).ravel() for name, _ in _BLOCK])
-    assert out.size == N_PARAMETERS
-    return out
+    out = np.concatenate([np.asarray(parts[name], dtype=float).ravel()
+                          for name, _ in _BLOCK[2:]])
+    return tuple(float(x) for x in out)
+
+
+def block_expr(inputs, constants):
+    """The girdle block: the subject's inputs (symbols) and the build's constants."""
+    return ca.vertcat(inputs, ca.DM(constants))
 
 
 def _split(block) -> dict:
