@@ -9,7 +9,7 @@ elevation, in CasADi, so that the torso-side path points move with the humerus.
 Elevation from q (smooth): the source's shoulder_elv turns its humerus about an axis
 (almost exactly) perpendicular to the humerus's long axis a (its elv_angle and
 shoulder_rot axis), so cos(elevation) = a_thorax . a_humerus for every elv_angle and
-shoulder_rot (|a . elevation axis| = 1e-5). The elevation is atan2(sqrt(1 - c^2 + eps^2), c):
+shoulder_rot (|a . elevation axis| = 4e-6). The elevation is atan2(sqrt(1 - c^2 + eps^2), c):
 smooth for every q (the plain angle has a kink where the arm hangs, c = 1), within
 eps^2 / (2 sin(elevation)) of the true angle: 0.57 deg at the hanging arm, under 0.01 deg
 above 20 deg, where the press is. ELEVATION_SMOOTHING_RAD is that eps, a numerical
