@@ -43,6 +43,26 @@ def test_zero_pose_lengths_match_the_symbolic_kinematics(setup):
                        np.asarray(at_zero).ravel(), atol=1e-12)
 
 
+def test_local_frame_lengths_are_the_world_point_lengths(setup):
+    # geometry.lengths measures each segment in its proximal link's frame (the torso-side
+    # points placed by the rhythm at the arm's elevation, which moves with q): the same
+    # lengths as the polyline through the world points, and through the girdle held at
+    # that same elevation.
+    arm = setup[3]
+    geometry = arm.functions.geometry
+    for q in random_poses(20, seed=4):
+        world = np.asarray(geometry.points(q, arm.model, arm.paths))
+        lengths, k = [], 0
+        for links in geometry.layout.links:
+            segments = np.diff(world[:, k:k + len(links)], axis=1)
+            lengths.append(np.linalg.norm(segments, axis=0).sum())
+            k += len(links)
+        elevation = float(geometry.elevation(q, arm.model, arm.paths))
+        at = np.asarray(geometry.lengths_at(q, elevation, arm.model, arm.paths)).ravel()
+        assert np.allclose(arm.lengths_m(q), lengths, atol=1e-14, rtol=0)
+        assert np.allclose(arm.lengths_m(q), at, atol=1e-14, rtol=0)
+
+
 def test_moment_arms_are_minus_the_finite_difference_of_length(setup):
     arm = setup[3]
     h = 1e-6

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import casadi as ca
 import numpy as np
 
-from planner.model.dynamics import Topology, link_placements_expr
+from planner.model.dynamics import Topology, joint_placements_expr, link_placements_expr
 from . import rhythm
 
 
@@ -84,33 +84,105 @@ def elevation_expr(topology: Topology, joints: dict, layout: PathLayout, model, 
     return rhythm.elevation_expr(_block(layout, points), R)
 
 
+def _girdle(topology: Topology, joints: dict, layout: PathLayout, model, points, q,
+            elevation=None):
+    """body -> (A, c) of the torso-side bodies at `elevation` (rad; default the arm's own,
+    elevation_expr), rhythm.torso_placements_expr; None without the rhythm."""
+    if layout.bodies is None:
+        return None
+    block = _block(layout, points)
+    if elevation is None:
+        elevation = elevation_expr(topology, joints, layout, model, points, q)
+    return rhythm.torso_placements_expr(block, rhythm.girdle_placements_expr(block, elevation))
+
+
+def _torso_point(layout: PathLayout, girdle, m: int, i: int, local):
+    """Point i of muscle m, fixed on the torso side, in the torso frame (m)."""
+    if girdle is None:
+        return local
+    A, c = girdle[layout.bodies[m][i]]
+    return c + ca.mtimes(A, local)
+
+
 def world_points_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q,
                       elevation=None):
     """3 x n_points: every path point in the torso (world) frame; the girdle at
     `elevation` (rad) if given, else at the arm's own (elevation_expr)."""
     placements = link_placements_expr(topology, model, q)
-    girdle = None
-    if layout.bodies is not None:
-        block = _block(layout, points)
-        if elevation is None:
-            elevation = rhythm.elevation_expr(block, placements[joints[layout.elevation_link]][0])
-        girdle = rhythm.torso_placements_expr(block,
-                                              rhythm.girdle_placements_expr(block, elevation))
+    girdle = _girdle(topology, joints, layout, model, points, q, elevation)
     columns, k = [], 0
     for m, links in enumerate(layout.links):
         for i, link in enumerate(links):
             local = points[3 * k:3 * k + 3]
             j = joints[link]
-            if j is None and girdle is not None:
-                A, c = girdle[layout.bodies[m][i]]
-                columns.append(c + ca.mtimes(A, local))
-            elif j is None:
-                columns.append(local)
+            if j is None:
+                columns.append(_torso_point(layout, girdle, m, i, local))
             else:
                 R, p = placements[j]
                 columns.append(p + ca.mtimes(R, local))
             k += 1
     return ca.horzcat(*columns)
+
+
+def _ancestry(topology: Topology, joint) -> list:
+    """The joints from `joint` up to the root (chain indices; None: the torso)."""
+    out = []
+    while joint is not None:
+        out.append(joint)
+        parent = topology.parents[joint] - 1
+        joint = parent if parent >= 0 else None
+    return out
+
+
+def local_lengths_expr(topology: Topology, joints: dict, layout: PathLayout, model, points, q):
+    """Per muscle, the sum of its segments' lengths (m), each segment measured in the frame
+    of its proximal link (the same lengths as lengths_expr of the world points): a segment
+    within one link (or one girdle body) is then a constant, one across the elbow depends
+    on the elbow angle only, so the derivatives (moment arms, the Hessians) carry no terms
+    that cancel. With the rhythm the torso side is not one rigid link: a segment from a
+    torso-side point is measured in the torso frame, that point placed by the girdle at
+    the arm's elevation (a function of the shoulder angles), unless both ends are on the
+    same girdle body."""
+    local = joint_placements_expr(topology, model, q)
+    girdle = _girdle(topology, joints, layout, model, points, q)
+    chains = {}
+
+    def in_frame(point, joint, frame):
+        # the point (in `joint`'s link) in the frame of its ancestor `frame`
+        path = _ancestry(topology, joint)
+        path = path[:path.index(frame)] if frame is not None else path
+        key = (joint, frame)
+        if key not in chains:
+            R, p = ca.SX.eye(3), ca.SX.zeros(3)
+            for j in reversed(path):                   # from `frame` down to `joint`
+                R_j, p_j = local[j]
+                R, p = ca.mtimes(R, R_j), p + ca.mtimes(R, p_j)
+            chains[key] = (R, p)
+        R, p = chains[key]
+        return p + ca.mtimes(R, point) if path else point
+
+    out, k = [], 0
+    for m, links in enumerate(layout.links):
+        total = 0
+        for i in range(len(links) - 1):
+            a, b, ia, ib = joints[links[i]], joints[links[i + 1]], i, i + 1
+            if b is not None and (a is None or a in _ancestry(topology, b)):
+                a, b, ia, ib = b, a, ib, ia           # b: the proximal one
+            if b is not None and b not in _ancestry(topology, a):
+                raise ValueError(f"segment between links of two branches: {links}")
+            pa, pb = (points[3 * (k + j):3 * (k + j) + 3] for j in (ia, ib))
+            if b is not None or girdle is None:
+                d = in_frame(pa, a, b) - pb
+            elif a is None and layout.bodies[m][ia] == layout.bodies[m][ib]:
+                d = pa - pb                           # one girdle body: rigid (A orthogonal)
+            else:
+                start = in_frame(pa, a, None) if a is not None else \
+                    _torso_point(layout, girdle, m, ia, pa)
+                d = start - _torso_point(layout, girdle, m, ib, pb)
+            total = total + ca.sqrt(ca.dot(d, d))
+        out.append(total)
+        k += len(links)
+    return ca.vertcat(*out)
 
 
 def lengths_expr(layout: PathLayout, world_points):
@@ -134,6 +206,7 @@ class MuscleGeometry:
     lengths: ca.Function       # (q, model, paths) -> l (n_muscles, m)
     velocities: ca.Function    # (q, v, model, paths) -> dl/dt (n_muscles, m/s)
     moment_arms: ca.Function   # (q, model, paths) -> R = -dl/dq (n_muscles x nq, m)
+    shape: ca.Function = None  # (q, model, paths) -> (l, R): lengths and moment arms at once
     # With the rhythm: (q, model, paths) -> elevation (rad), and (q, elevation, model,
     # paths) -> lengths (m) with the girdle held at that elevation (tests split the
     # moment arms with it into the arm's share and the girdle's); else None.
@@ -149,7 +222,7 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
     model = ca.SX.sym("model", topology.n_parameters)
     paths = ca.SX.sym("paths", layout.n_parameters)
     world = world_points_expr(topology, joints, layout, model, paths, q)
-    length = lengths_expr(layout, world)
+    length = local_lengths_expr(topology, joints, layout, model, paths, q)
     jac = ca.jacobian(length, q)
     names = ["q", "model", "paths"]
     turn = ca.SX.eye(3)
@@ -177,4 +250,6 @@ def build_geometry(topology: Topology, joints: dict, layout: PathLayout) -> Musc
         ca.Function("muscle_lengths", [q, model, paths], [length], names, ["l_m"]),
         ca.Function("muscle_velocities", [q, v, model, paths], [ca.mtimes(jac, v)],
                     ["q", "v", "model", "paths"], ["ldot_m_s"]),
-        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]), **extra)
+        ca.Function("moment_arms", [q, model, paths], [-jac], names, ["r_m"]),
+        ca.Function("muscle_shape", [q, model, paths], [length, -jac], names, ["l_m", "r_m"]),
+        **extra)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from . import defects
+from . import defects, intermediates
 from .assembly import block_starts, cost_weights, map_of, pieces, plain_terms, views, windows
 
 
@@ -129,10 +129,7 @@ def _add_piece(ocp, piece, w, split, lam_f, lam_g, jac, hess, grad):
         r, c = Jl.sparsity().get_triplet()
         rows = start + np.arange(piece.count)[:, None] * width + np.asarray(r)[None, :]
         jac.add(rows, _window_columns(ocp, piece, c), values)
-    if f.name() == "interval_dynamics" and ocp.transcription.uses_midpoint:
-        Hl = _midpoint_hessian(ocp, zeta, symbols[0])   # the defect is linear
-    else:
-        Hl = ca.triu(ca.hessian(lagrangian, zeta)[0])
+    Hl = piece_hessian(ocp, piece, zeta, symbols, lagrangian)
     if not Hl.nnz():
         return
     hf = ca.Function(f.name() + "_hess", [zeta, *symbols, *params], [_nonzeros(Hl)],
@@ -141,6 +138,22 @@ def _add_piece(ocp, piece, w, split, lam_f, lam_g, jac, hess, grad):
                     list(range(1 + len(symbols), hf.n_in())), [])(Z, *multipliers, *split)
     r, c = Hl.sparsity().get_triplet()
     hess.add(_window_columns(ocp, piece, r), _window_columns(ocp, piece, c), values)
+
+
+def piece_hessian(ocp, piece, zeta, symbols, lagrangian):
+    """triu Hessian in zeta of a piece's Lagrangian (its outputs dotted with `symbols`):
+    the midpoint's by its own chain rule, the others' through their outputs' declared
+    intermediates (planner.ocp.intermediates; CasADi's plain SX Hessian if none)."""
+    if piece.function.name() == "interval_dynamics" and ocp.transcription.uses_midpoint:
+        return _midpoint_hessian(ocp, zeta, symbols[0])   # the defect is linear
+    found = None
+    if piece.expressions is not None:
+        # the same outputs written afresh, through their declared intermediates
+        with intermediates.collecting() as found:
+            outer = sum(ca.dot(weight, o) for weight, o in zip(symbols, piece.expressions(zeta)))
+    if not found:       # none declared: the plain Hessian, as before
+        return ca.triu(ca.hessian(lagrangian, zeta)[0])
+    return intermediates.chain_hessian(outer, zeta, found)
 
 
 def _add_cost_gradient(ocp, piece, zeta, params, weight, o, weights, Z, split, grad):
@@ -168,8 +181,9 @@ def _midpoint_hessian(ocp, zeta, lam):
                            ocp.transcription.midpoint_control(u0, u1),
                            e0[ocp.extra_rows("w", midpoint=True)])
     y = ca.SX.sym("y", y_of_zeta.numel())
-    r = defects.residual(ocp, y[:n], y[n:2 * n], y[2 * n:3 * n], y[3 * n:3 * n + ocp.nu],
-                         y[3 * n + ocp.nu:])
-    H_y = ca.hessian(ca.dot(lam, r), y)[0]
+    with intermediates.collecting() as found:     # and through the muscles' geometry
+        r = defects.residual(ocp, y[:n], y[n:2 * n], y[2 * n:3 * n],
+                             y[3 * n:3 * n + ocp.nu], y[3 * n + ocp.nu:])
+    H_y = intermediates.chain_hessian(ca.dot(lam, r), y, found, upper=False)
     J = ca.jacobian(y_of_zeta, zeta)
     return ca.triu(ca.substitute(ca.mtimes(J.T, ca.mtimes(H_y, J)), y, y_of_zeta))

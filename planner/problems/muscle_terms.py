@@ -10,12 +10,16 @@ parameter filled from the solve's context, whose `muscles` is the subject's Musc
 """
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import casadi as ca
 import numpy as np
 
 from ..ocp import terms
+from ..muscles.force import joint_torques_expr
+from ..muscles.loads import reaction_exprs
+from ..ocp.intermediates import through
 from ..ocp.term import Parameter, cost, integral
 from .formulation import FORMULATION_INTERVALS
 from ..validation import constant
@@ -113,8 +117,18 @@ class MuscleActuation:
 
     def torques(self, q, v, u, p):
         a, reserve = u[:self.n_muscles], u[self.n_muscles:self.steps_from]
-        return self.functions.forces.torques(a, q, v, reserve, p["model"], p["muscle_paths"],
-                                             p["muscle_props"])
+        # R^T F + reserve, as forces.torques, on the geometry (see geometry_forces)
+        arms, forces = geometry_forces(self.functions, a, q, v, p["model"], p["muscle_paths"],
+                                       p["muscle_props"])
+        return joint_torques_expr(arms, forces, reserve)
+
+
+def geometry_forces(functions, a, q, v, model, paths, props) -> tuple:
+    """(moment arms R, muscle forces F(a, l, -R v)) as forces.forces gives them, with the
+    path geometry (lengths and moment arms: functions of q alone) an intermediate of the
+    Hessians (planner.ocp.intermediates)."""
+    lengths, arms = through(functions.geometry.shape, [q, model, paths])
+    return arms, functions.forces.of_lengths(a, lengths, -ca.mtimes(arms, v), props)
 
 
 def _weight(name):
@@ -146,16 +160,28 @@ def knot_loads(ocp, p, functions, n_muscles: int, knot) -> dict:
     glenohumeral reaction's norm, its compression and limit-scaled shear, and the elbow
     reaction's norm (N)."""
     q, v, a, u = knot.q, knot.v, knot.a, knot.u
-    forces = functions.forces.forces(u[:n_muscles], q, v, ocp.model, p["muscle_paths"],
-                                     p["muscle_props"])
-    shoulder, elbow = functions.loads.reactions(
-        forces, q, v, a, ca.DM.zeros(3), ocp.model, p["muscle_paths"], p["muscle_bodies"],
-        p["muscle_gravity"])
+    # one intermediate of the knot's Hessian (planner.ocp.intermediates): the six
+    # reaction components, through which the load terms depend on the knot; they in turn
+    # go through the path geometry (lengths, moment arms, the crossing segments' pulls)
+    shoulder, elbow = through(functools.partial(_reactions, functions),
+                              [u[:n_muscles], q, v, a, ocp.model, p["muscle_paths"],
+                               p["muscle_props"], p["muscle_bodies"], p["muscle_gravity"]],
+                              "muscle_reactions")
     compression, _, _, _, limit_shear = functions.loads.glenoid(
         shoulder, q, ocp.model, p["muscle_paths"], ca.reshape(p["glenoid_frame"], 3, 3),
         p["glenoid_limits"])
     return {"shoulder": ca.norm_2(shoulder), "compression": compression,
             "limit_shear": limit_shear, "elbow": ca.norm_2(elbow)}
+
+
+def _reactions(functions, a, q, v, acc, model, paths, props, bodies, gravity) -> list:
+    """(shoulder, elbow) reactions (N, torso frame) of activations a, no hand force: the
+    muscle layer's loads.reactions on forces.forces, written on the geometry."""
+    loads = functions.loads
+    _, forces = geometry_forces(functions, a, q, v, model, paths, props)
+    pulls = through(loads.pulls, [q, model, paths])
+    return reaction_exprs(loads.pulled, pulls, loads.inertial(q, v, acc, model, bodies, gravity),
+                          forces, ca.DM.zeros(3))
 
 
 def load_weights(intervals: int, stride: int = None) -> np.ndarray:
