@@ -162,10 +162,10 @@ def pieces(ocp) -> list:
     where = {b.mapped: (start, b.width)
              for b, start in zip(ocp.constraint_blocks, block_starts(ocp))
              if b.mapped is not None}
-    knot_f, interval_f = ocp.dynamics_functions()
+    interval_f = ocp.interval_dynamics_function()
     has_costs = bool(ocp.knot_costs)
     out = []
-    if knot_f is not None:
+    if interval_f is not None:
         out.append(Piece(windowed(ocp, interval_f, 2), 2 * ocp.block, ocp.N,
                          [where["interval", i] for i in range(interval_f.n_out())]))
     # One function per knot for its dynamics and its costs, so that they share what they
@@ -176,9 +176,9 @@ def pieces(ocp) -> list:
         out.append(_knot_piece(ocp, "knot_costs", False, True, count=len(used), rows=[None],
                                costs=0, starts=tuple(int(k) for k in used)))
         has_costs = False
-    if knot_f is not None or has_costs:
-        rows = [where["knot", 0]] if knot_f is not None else []
-        out.insert(0, _knot_piece(ocp, "knot", knot_f is not None, has_costs,
+    if interval_f is not None or has_costs:
+        rows = [where["knot", 0]] if interval_f is not None else []
+        out.insert(0, _knot_piece(ocp, "knot", interval_f is not None, has_costs,
                                   count=ocp.N + 1, rows=rows + ([None] if has_costs else []),
                                   costs=len(rows) if has_costs else None))
     return out

@@ -76,14 +76,12 @@ def midpoint_state(ocp, x0, e0, x1, e1):
     return ocp.transcription.midpoint_state(x0, x1, f0, f1, ocp.dt)
 
 
-def functions(ocp, knot_symbols) -> tuple:
-    """(knot function, interval function) over one knot's (x, u, e) symbols and every
-    parameter: (x, u, e, *p) -> residual; (x0, u0, e0, x1, u1, e1, *p) -> [midpoint
-    residual,] defect."""
+def interval_function(ocp, knot_symbols) -> ca.Function:
+    """The interval function over two knots' (x, u, e) symbols and every parameter:
+    (x0, u0, e0, x1, u1, e1, *p) -> [midpoint residual,] defect. (A knot's own residual
+    is written by the mapped knot piece, planner.ocp.assembly, with its costs.)"""
     params = list(ocp.parameter_symbols.values())
     x, u, e = knot_symbols(ocp)
-    knot = ca.Function("knot_dynamics", [x, u, e, *params], [knot_residual(ocp, x, u, e)])
     x1, u1, e1 = knot_symbols(ocp, "1")
     outputs = _outputs(interval_rows(ocp, x, u, e, x1, u1, e1))
-    interval = ca.Function("interval_dynamics", [x, u, e, x1, u1, e1, *params], outputs)
-    return knot, interval
+    return ca.Function("interval_dynamics", [x, u, e, x1, u1, e1, *params], outputs)

@@ -151,12 +151,12 @@ class OptimalControlProblem(GlobalDecisions):
     def dt_index(self) -> int:
         return list(self._parameters).index("dt")
 
-    def dynamics_functions(self) -> tuple:
-        """(knot function, interval function) of the implicit form's dynamics, or
-        (None, None) in the explicit form (its defects stay expressions)."""
+    def interval_dynamics_function(self):
+        """The implicit form's interval function, or None in the explicit form (its
+        defects stay expressions)."""
         if self.form != "implicit":
-            return None, None
-        return defects.functions(self, knot_symbols)
+            return None
+        return defects.interval_function(self, knot_symbols)
 
     def wrench_torques(self, q, w):
         return self._wrench_torques(q, w, self.model)
